@@ -1,0 +1,1 @@
+//! Emitters: the only code that knows output formats.

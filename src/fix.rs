@@ -1,0 +1,1 @@
+//! Applying fixes: sorted, non-overlapping edits, repeated to a fixpoint.

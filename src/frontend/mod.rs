@@ -1,0 +1,15 @@
+//! Front ends: source text → [`Model`]. A front end never fails: what it
+//! cannot read becomes a [`Problem`], and the rest is still lowered.
+
+pub mod rust;
+pub mod wgsl;
+
+use crate::model::Model;
+use crate::Problem;
+
+pub struct Lowered {
+    pub model: Model,
+    pub problems: Vec<Problem>,
+    /// False when nothing of the file could be read.
+    pub analysed: bool,
+}

@@ -1,0 +1,80 @@
+//! halfpixel: a static-analysis linter for pixel math.
+//!
+//! Data flows one way: source → front end → model → rules → diagnostics →
+//! emitter or fixer. [`lint`] is the whole pipeline for one source text and
+//! does no IO.
+
+pub mod diagnostic;
+pub mod emit;
+pub mod fix;
+pub mod frontend;
+pub mod model;
+pub mod rules;
+pub mod source;
+pub mod suppress;
+
+use diagnostic::Diagnostic;
+use source::{Language, SourceFile, Span};
+
+/// Which rules run.
+#[derive(Clone, Debug, Default)]
+pub struct RuleFilter {
+    /// `None` selects every rule.
+    pub select: Option<Vec<String>>,
+    pub ignore: Vec<String>,
+}
+
+impl RuleFilter {
+    pub fn enabled(&self, id: &str) -> bool {
+        self.select
+            .as_ref()
+            .is_none_or(|s| s.iter().any(|x| x == id))
+            && !self.ignore.iter().any(|x| x == id)
+    }
+}
+
+/// Something that kept a file (or part of it) from being analysed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problem {
+    pub message: String,
+    /// Where in the file, when known.
+    pub span: Option<Span>,
+}
+
+/// The result of linting one source text.
+#[derive(Clone, Debug, Default)]
+pub struct FileReport {
+    /// Findings, sorted by position, suppressions applied.
+    pub diagnostics: Vec<Diagnostic>,
+    /// Parse errors and other reasons parts of the file were not analysed.
+    pub problems: Vec<Problem>,
+    /// False when nothing of the file could be analysed.
+    pub analysed: bool,
+}
+
+/// Lints one source text: front end, rules, suppressions. Never panics on
+/// bad input; never does IO.
+pub fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
+    let lowered = match source.language {
+        Language::Rust => frontend::rust::lower(source),
+        Language::Wgsl => frontend::wgsl::lower(source),
+    };
+    let ctx = rules::Context {
+        source,
+        model: &lowered.model,
+    };
+    let mut diagnostics = Vec::new();
+    for rule in rules::all() {
+        if filter.enabled(rule.id) {
+            (rule.check)(&ctx, &mut diagnostics);
+        }
+    }
+    diagnostics.sort_by(|a, b| (a.primary.span, a.rule).cmp(&(b.primary.span, b.rule)));
+    diagnostics.dedup_by(|a, b| a.rule == b.rule && a.primary.span == b.primary.span);
+    let diagnostics = suppress::apply(source, diagnostics, filter);
+    FileReport {
+        diagnostics,
+        problems: lowered.problems,
+        analysed: lowered.analysed,
+    }
+}

@@ -1,0 +1,78 @@
+//! The rule catalogue. One rule per file; each file holds the rule's
+//! metadata (docs come from `rules/<id>/README.md`, the single source) and its
+//! check. Rules read the model, never the syntax tree, do no IO and never
+//! call each other.
+
+use crate::diagnostic::{Diagnostic, Level};
+use crate::model::{Function, Model};
+use crate::source::{Language, SourceFile};
+
+/// What a rule's check sees of one file.
+pub struct Context<'a> {
+    pub source: &'a SourceFile,
+    pub model: &'a Model,
+}
+
+impl<'a> Context<'a> {
+    pub fn functions(&self) -> impl Iterator<Item = &'a Function> {
+        self.model.functions.iter()
+    }
+
+    pub fn language(&self) -> Language {
+        self.source.language
+    }
+}
+
+/// Which kind of fix a rule offers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FixAvailability {
+    None,
+    Safe,
+    Unsafe,
+    /// Safe in some forms, unsafe in others (the docs say which).
+    Sometimes,
+}
+
+impl FixAvailability {
+    pub fn name(self) -> &'static str {
+        match self {
+            FixAvailability::None => "none",
+            FixAvailability::Safe => "safe",
+            FixAvailability::Unsafe => "unsafe",
+            FixAvailability::Sometimes => "sometimes",
+        }
+    }
+}
+
+pub struct Rule {
+    pub id: &'static str,
+    pub level: Level,
+    pub fix: FixAvailability,
+    /// The rule's README (`rules/<id>/README.md`), the one source of its docs.
+    pub docs: &'static str,
+    pub check: fn(&Context, &mut Vec<Diagnostic>),
+}
+
+impl Rule {
+    /// The one-line summary: the first paragraph after the title.
+    pub fn summary(&self) -> &'static str {
+        self.docs
+            .lines()
+            .skip_while(|l| l.starts_with('#') || l.trim().is_empty())
+            .next()
+            .unwrap_or("")
+            .trim()
+    }
+}
+
+/// The pseudo-rule for suppression comments that silence nothing.
+pub const UNUSED_SUPPRESSION: &str = "unused-suppression";
+
+/// Every rule, in catalogue order.
+pub fn all() -> &'static [Rule] {
+    &[]
+}
+
+pub fn find(id: &str) -> Option<&'static Rule> {
+    all().iter().find(|r| r.id == id)
+}
