@@ -1,1 +1,563 @@
 //! Applying fixes: sorted, non-overlapping edits, repeated to a fixpoint.
+//!
+//! The fixer sits at the end of the pipeline (source → front end → model →
+//! rules → diagnostics → fixer) and, apart from [`write_atomic`] and
+//! [`write_if_changed`], does no IO. The drivers use it like this:
+//!
+//! ```no_run
+//! use halfpixel::fix::{fix_source, unified_diff, write_if_changed, FixOptions};
+//! # fn demo(source: &halfpixel::source::SourceFile, filter: &halfpixel::RuleFilter, diff: bool) -> std::io::Result<()> {
+//! let outcome = fix_source(source, filter, &FixOptions { unsafe_fixes: false });
+//! if let Some(error) = &outcome.error {
+//!     eprintln!("{}: fixes not applied: {error}", source.path.display());
+//! } else if diff {
+//!     print!("{}", unified_diff(&source.path, &outcome.original, &outcome.fixed));
+//! } else if outcome.is_changed() {
+//!     write_if_changed(&source.path, &outcome.fixed)?;
+//! }
+//! // `outcome.report` holds what is left to report in `outcome.fixed`.
+//! # Ok(()) }
+//! ```
+//!
+//! Invariants:
+//! - the edits applied in one pass never overlap, and all edits of one fix
+//!   are applied together or not at all; a fix that conflicts with one
+//!   already accepted waits for the next pass;
+//! - passes repeat until no applicable fix is left, at most [`MAX_PASSES`]
+//!   times; a result that has not converged by then is discarded;
+//! - a result that has more parse problems than the original is discarded;
+//! - a discarded result leaves the text exactly as it was
+//!   ([`FixOutcome::fixed`] equals [`FixOutcome::original`]) and says why in
+//!   [`FixOutcome::error`];
+//! - line endings are kept: in a CRLF file, `\n` in replacement text becomes
+//!   `\r\n`.
+
+use std::io::{self, Write};
+use std::path::Path;
+
+use crate::diagnostic::{Applicability, Edit, Fix};
+use crate::source::{Language, SourceFile, Span};
+use crate::{FileReport, RuleFilter};
+
+/// How many lint-and-apply passes [`fix_source`] runs at most.
+pub const MAX_PASSES: usize = 10;
+
+/// Which fixes may be applied.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FixOptions {
+    /// Also apply [`Applicability::Unsafe`] fixes (`--unsafe-fixes`).
+    pub unsafe_fixes: bool,
+}
+
+/// Whether `fix` may be applied under `opts`: safe fixes always, unsafe ones
+/// only with `unsafe_fixes`.
+pub fn applicable(fix: &Fix, opts: &FixOptions) -> bool {
+    match fix.applicability {
+        Applicability::Safe => true,
+        Applicability::Unsafe => opts.unsafe_fixes,
+    }
+}
+
+/// The line ending a text uses, judged by its first line break.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LineEnding {
+    Lf,
+    CrLf,
+}
+
+impl LineEnding {
+    /// `CrLf` when the first `\n` of `text` is preceded by `\r`; `Lf`
+    /// otherwise (also for a text without line breaks).
+    pub fn detect(text: &str) -> LineEnding {
+        match text.find('\n') {
+            Some(i) if text[..i].ends_with('\r') => LineEnding::CrLf,
+            _ => LineEnding::Lf,
+        }
+    }
+
+    /// Rewrites every line break of `text` (`\n` or `\r\n`) to this ending.
+    pub fn normalize(self, text: &str) -> String {
+        let lf = text.replace("\r\n", "\n");
+        match self {
+            LineEnding::Lf => lf,
+            LineEnding::CrLf => lf.replace('\n', "\r\n"),
+        }
+    }
+}
+
+/// Whether two edits cannot both be applied in one pass: their ranges
+/// overlap, an insertion falls strictly inside a replaced range, or they
+/// start at the same point and one of them is an insertion (the order of
+/// the two would be ambiguous). Edits that merely touch
+/// (`[a, b)` and `[b, c)`) do not conflict.
+pub fn conflicts(a: Span, b: Span) -> bool {
+    (a.start < b.end && b.start < a.end) || (a.start == b.start && (a.is_empty() || b.is_empty()))
+}
+
+/// The edits of one fix sorted by position, or `None` when the fix cannot
+/// be applied to `text` at all: no edits, a span out of bounds or not on a
+/// character boundary, or two of its own edits overlapping. Insertions at the
+/// same point keep the order the fix gives them.
+fn sorted_edits<'f>(text: &str, fix: &'f Fix) -> Option<Vec<&'f Edit>> {
+    if fix.edits.is_empty() {
+        return None;
+    }
+    let mut edits: Vec<&Edit> = fix.edits.iter().collect();
+    edits.sort_by_key(|e| (e.span.start, e.span.end));
+    let mut last_end = 0;
+    for e in &edits {
+        let Span { start, end } = e.span;
+        if start > end
+            || end > text.len()
+            || !text.is_char_boundary(start)
+            || !text.is_char_boundary(end)
+            || start < last_end
+        {
+            return None;
+        }
+        last_end = end;
+    }
+    Some(edits)
+}
+
+/// The result of one pass of [`apply_fixes_detailed`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Applied {
+    /// The text with the accepted fixes applied.
+    pub text: String,
+    /// Indices (into the `fixes` argument) of the fixes applied, in the
+    /// order they were accepted.
+    pub applied: Vec<usize>,
+    /// Indices of the fixes that conflict with an accepted fix; they may
+    /// apply in the next pass.
+    pub deferred: Vec<usize>,
+    /// Indices of the fixes that can never apply to this text (no edits,
+    /// spans out of bounds or off character boundaries, self-overlapping).
+    pub invalid: Vec<usize>,
+}
+
+/// One pass: applies the fixes whose edits do not conflict (see
+/// [`conflicts`]) with those of a fix accepted before them. Fixes are
+/// considered in order of their first edit's position (ties keep the input
+/// order), so the result does not depend on the order of `fixes`. All edits
+/// of a fix are applied together or not at all. Replacement text takes the
+/// line ending of `text` ([`LineEnding::detect`]).
+pub fn apply_fixes_detailed(text: &str, fixes: &[&Fix]) -> Applied {
+    let ending = LineEnding::detect(text);
+    let mut candidates = Vec::new();
+    let mut invalid = Vec::new();
+    for (i, fix) in fixes.iter().enumerate() {
+        match sorted_edits(text, fix) {
+            Some(edits) => candidates.push((i, edits)),
+            None => invalid.push(i),
+        }
+    }
+    candidates.sort_by_key(|(i, edits)| (edits[0].span.start, edits[0].span.end, *i));
+
+    let mut accepted: Vec<&Edit> = Vec::new();
+    let mut applied = Vec::new();
+    let mut deferred = Vec::new();
+    for (i, edits) in candidates {
+        let clash = edits
+            .iter()
+            .any(|e| accepted.iter().any(|a| conflicts(a.span, e.span)));
+        if clash {
+            deferred.push(i);
+        } else {
+            accepted.extend(edits);
+            applied.push(i);
+        }
+    }
+    // Stable: edits of one fix at the same point keep their order, and
+    // edits of different fixes never share a start point with an insertion.
+    accepted.sort_by_key(|e| (e.span.start, e.span.end));
+
+    let mut out = String::with_capacity(text.len());
+    let mut cursor = 0;
+    for e in accepted {
+        out.push_str(&text[cursor..e.span.start]);
+        out.push_str(&ending.normalize(&e.replacement));
+        cursor = e.span.end;
+    }
+    out.push_str(&text[cursor..]);
+    deferred.sort_unstable();
+    Applied {
+        text: out,
+        applied,
+        deferred,
+        invalid,
+    }
+}
+
+/// Applies the non-conflicting fixes of `fixes` to `text` in one pass (see
+/// [`apply_fixes_detailed`]); returns the new text and how many fixes were
+/// applied.
+pub fn apply_fixes(text: &str, fixes: &[&Fix]) -> (String, usize) {
+    let a = apply_fixes_detailed(text, fixes);
+    let n = a.applied.len();
+    (a.text, n)
+}
+
+/// Parse problems of a text according to its language's front end, plus
+/// whether syn itself accepts it (Rust only; `None` for WGSL).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct ParseState {
+    problems: usize,
+    analysed: bool,
+    syn_ok: Option<bool>,
+}
+
+/// Parses `text` with syn on a thread with a large stack (deeply nested
+/// expressions must not overflow the caller's stack); the thread's span
+/// source map goes away with the thread.
+fn syn_parses(text: &str) -> bool {
+    let owned = text.to_owned();
+    std::thread::Builder::new()
+        .name("halfpixel-reparse".into())
+        .stack_size(256 << 20)
+        .spawn(move || syn::parse_file(&owned).is_ok())
+        .ok()
+        .and_then(|h| h.join().ok())
+        .unwrap_or(false)
+}
+
+fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>) {
+    let source = SourceFile::new("<fix>", language, text);
+    let lowered = match language {
+        Language::Rust => crate::frontend::rust::lower(&source),
+        Language::Wgsl => crate::frontend::wgsl::lower(&source),
+    };
+    let syn_ok = match language {
+        Language::Rust => Some(syn_parses(text)),
+        Language::Wgsl => None,
+    };
+    let first = lowered.problems.first().map(|p| match p.span {
+        Some(span) => {
+            let lc = source.line_col(span.start.min(text.len()));
+            format!("{}:{}: {}", lc.line, lc.column, p.message)
+        }
+        None => p.message.clone(),
+    });
+    (
+        ParseState {
+            problems: lowered.problems.len(),
+            analysed: lowered.analysed,
+            syn_ok,
+        },
+        first,
+    )
+}
+
+fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<(), String> {
+    let (after, first) = parse_state(language, fixed);
+    if after.problems > before.problems || (before.analysed && !after.analysed) {
+        return Err(format!(
+            "the fixed text does not parse: {}",
+            first.unwrap_or_else(|| "the front end could not read it".into())
+        ));
+    }
+    if before.syn_ok == Some(true) && after.syn_ok == Some(false) {
+        let msg = syn::parse_file(fixed)
+            .err()
+            .map(|e| {
+                let lc = e.span().start();
+                format!("{}:{}: {}", lc.line, lc.column + 1, e)
+            })
+            .unwrap_or_else(|| "syn rejects it".into());
+        return Err(format!("the fixed text does not parse: {msg}"));
+    }
+    Ok(())
+}
+
+/// Checks that `fixed` parses at least as well as `original`: the
+/// language's front end reports no more problems for it, and, for Rust, syn
+/// accepts it whenever it accepts the original. The error names the first
+/// parse problem.
+pub fn verify_reparse(language: Language, original: &str, fixed: &str) -> Result<(), String> {
+    let (before, _) = parse_state(language, original);
+    compare_parse(before, language, fixed)
+}
+
+/// What [`fix_source`] did to one file.
+#[derive(Clone, Debug)]
+pub struct FixOutcome {
+    /// The text before fixing.
+    pub original: String,
+    /// The text after fixing; equal to `original` when nothing applied or
+    /// when `error` is set.
+    pub fixed: String,
+    /// How many fixes went into `fixed` (0 when `error` is set).
+    pub applied: usize,
+    /// How many passes applied at least one fix.
+    pub passes: usize,
+    /// Why the fixes were discarded: the result did not re-parse, or did
+    /// not converge within [`MAX_PASSES`] passes.
+    pub error: Option<String>,
+    /// The lint report of `fixed` (what is left to report after fixing).
+    pub report: FileReport,
+}
+
+impl FixOutcome {
+    /// Whether `fixed` differs from `original` (and so should be written).
+    pub fn is_changed(&self) -> bool {
+        self.fixed != self.original
+    }
+}
+
+/// Lints `source` with [`crate::lint`] and `filter`, applies the applicable
+/// fixes, and repeats on the new text until no applicable fix is left (or
+/// none of them can apply), at most [`MAX_PASSES`] passes. Every pass must
+/// re-parse ([`verify_reparse`]); on a parse failure or non-convergence the
+/// whole result is discarded and the text stays the original.
+pub fn fix_source(source: &SourceFile, filter: &RuleFilter, opts: &FixOptions) -> FixOutcome {
+    fix_source_with(source, opts, |s| crate::lint(s, filter))
+}
+
+/// [`fix_source`] with another linter in place of [`crate::lint`]: `lint`
+/// is called on the original and on the text after every pass (the
+/// [`SourceFile`] keeps `source`'s path and language).
+pub fn fix_source_with(
+    source: &SourceFile,
+    opts: &FixOptions,
+    mut lint: impl FnMut(&SourceFile) -> FileReport,
+) -> FixOutcome {
+    let original = source.text.clone();
+    let first_report = lint(source);
+    let mut report = first_report.clone();
+    let mut text = original.clone();
+    let mut applied = 0;
+    let mut passes = 0;
+    let mut baseline: Option<ParseState> = None;
+
+    let fail = |error: String, passes: usize| FixOutcome {
+        original: original.clone(),
+        fixed: original.clone(),
+        applied: 0,
+        passes,
+        error: Some(error),
+        report: first_report.clone(),
+    };
+
+    loop {
+        let fixes: Vec<&Fix> = report
+            .diagnostics
+            .iter()
+            .filter_map(|d| d.fix.as_ref())
+            .filter(|f| applicable(f, opts))
+            .collect();
+        if fixes.is_empty() {
+            break;
+        }
+        if passes == MAX_PASSES {
+            let rules: Vec<&str> = report
+                .diagnostics
+                .iter()
+                .filter(|d| d.fix.as_ref().is_some_and(|f| applicable(f, opts)))
+                .map(|d| d.rule)
+                .collect();
+            return fail(
+                format!(
+                    "fixes did not converge after {MAX_PASSES} passes (still offered by: {})",
+                    rules.join(", ")
+                ),
+                passes,
+            );
+        }
+        let (new_text, n) = apply_fixes(&text, &fixes);
+        if n == 0 || new_text == text {
+            break;
+        }
+        let before = *baseline.get_or_insert_with(|| parse_state(source.language, &original).0);
+        if let Err(e) = compare_parse(before, source.language, &new_text) {
+            let rules: Vec<&str> = report
+                .diagnostics
+                .iter()
+                .filter(|d| d.fix.as_ref().is_some_and(|f| applicable(f, opts)))
+                .map(|d| d.rule)
+                .collect();
+            return fail(
+                format!("{e} (after applying fixes from: {})", rules.join(", ")),
+                passes + 1,
+            );
+        }
+        passes += 1;
+        applied += n;
+        text = new_text;
+        report = lint(&SourceFile::new(
+            source.path.clone(),
+            source.language,
+            text.as_str(),
+        ));
+    }
+
+    FixOutcome {
+        original,
+        fixed: text,
+        applied,
+        passes,
+        error: None,
+        report,
+    }
+}
+
+/// Writes `contents` to `path` atomically: a temporary file in the same
+/// directory, flushed to disk, then renamed over `path`. An existing file's
+/// permissions are kept (a new file gets `0o644` on Unix); a symlink is
+/// followed, so the link stays a link and its target is replaced.
+pub fn write_atomic(path: &Path, contents: &str) -> io::Result<()> {
+    let target = match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path)?,
+        _ => path.to_path_buf(),
+    };
+    let dir = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let permissions = match std::fs::metadata(&target) {
+        Ok(m) => Some(m.permissions()),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => None,
+        Err(e) => return Err(e),
+    };
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".halfpixel-")
+        .suffix(".tmp")
+        .tempfile_in(&dir)?;
+    tmp.write_all(contents.as_bytes())?;
+    tmp.flush()?;
+    match permissions {
+        Some(p) => tmp.as_file().set_permissions(p)?,
+        None => {
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                tmp.as_file()
+                    .set_permissions(std::fs::Permissions::from_mode(0o644))?;
+            }
+        }
+    }
+    tmp.as_file().sync_all()?;
+    tmp.persist(&target).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// Writes `contents` to `path` with [`write_atomic`] unless the file already
+/// holds exactly `contents`, in which case it is not touched (its mtime stays).
+/// Returns whether the file was written.
+pub fn write_if_changed(path: &Path, contents: &str) -> io::Result<bool> {
+    match std::fs::read(path) {
+        Ok(old) if old == contents.as_bytes() => return Ok(false),
+        Ok(_) => {}
+        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        Err(e) => return Err(e),
+    }
+    write_atomic(path, contents)?;
+    Ok(true)
+}
+
+/// A unified diff (3 lines of context) from `old` to `new`, with
+/// `--- a/<path>` and `+++ b/<path>` headers; empty when they are equal.
+/// A leading `./` of `path` is dropped and `\` becomes `/`.
+pub fn unified_diff(path: &Path, old: &str, new: &str) -> String {
+    if old == new {
+        return String::new();
+    }
+    let shown = path.to_string_lossy().replace('\\', "/");
+    let shown = shown.strip_prefix("./").unwrap_or(&shown);
+    similar::TextDiff::from_lines(old, new)
+        .unified_diff()
+        .context_radius(3)
+        .header(&format!("a/{shown}"), &format!("b/{shown}"))
+        .to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn edit(start: usize, end: usize, r: &str) -> Edit {
+        Edit {
+            span: Span::new(start, end),
+            replacement: r.into(),
+        }
+    }
+
+    fn fix(edits: Vec<Edit>) -> Fix {
+        Fix {
+            message: "test".into(),
+            applicability: Applicability::Safe,
+            edits,
+        }
+    }
+
+    #[test]
+    fn conflict_rules() {
+        let s = Span::new;
+        assert!(conflicts(s(0, 3), s(2, 5)));
+        assert!(conflicts(s(0, 5), s(1, 2)));
+        assert!(!conflicts(s(0, 3), s(3, 5)), "touching ranges are fine");
+        assert!(conflicts(s(3, 3), s(3, 3)), "two insertions at one point");
+        assert!(
+            conflicts(s(3, 3), s(3, 5)),
+            "insertion at a replacement's start"
+        );
+        assert!(
+            !conflicts(s(5, 5), s(3, 5)),
+            "insertion at a replacement's end"
+        );
+        assert!(
+            conflicts(s(4, 4), s(3, 5)),
+            "insertion inside a replacement"
+        );
+        assert!(!conflicts(s(2, 2), s(3, 3)));
+    }
+
+    #[test]
+    fn line_endings() {
+        assert_eq!(LineEnding::detect("a\r\nb\n"), LineEnding::CrLf);
+        assert_eq!(LineEnding::detect("a\nb\r\n"), LineEnding::Lf);
+        assert_eq!(LineEnding::detect("abc"), LineEnding::Lf);
+        assert_eq!(LineEnding::CrLf.normalize("a\nb\r\nc"), "a\r\nb\r\nc");
+        assert_eq!(LineEnding::Lf.normalize("a\r\nb\nc"), "a\nb\nc");
+    }
+
+    #[test]
+    fn invalid_fixes_are_reported_not_applied() {
+        let text = "héllo";
+        let empty = fix(vec![]);
+        let out_of_bounds = fix(vec![edit(3, 99, "x")]);
+        let mid_char = fix(vec![edit(2, 2, "x")]);
+        let self_overlap = fix(vec![edit(0, 2, "x"), edit(1, 3, "y")]);
+        let good = fix(vec![edit(0, 1, "H")]);
+        let a = apply_fixes_detailed(
+            text,
+            &[&empty, &out_of_bounds, &mid_char, &self_overlap, &good],
+        );
+        assert_eq!(a.text, "Héllo");
+        assert_eq!(a.applied, vec![4]);
+        assert_eq!(a.invalid, vec![0, 1, 2, 3]);
+        assert!(a.deferred.is_empty());
+    }
+
+    #[test]
+    fn insertions_within_one_fix_keep_their_order() {
+        let f = fix(vec![edit(1, 1, "b"), edit(1, 1, "c"), edit(1, 2, "X")]);
+        assert_eq!(apply_fixes("a_d", &[&f]), ("abcXd".to_string(), 1));
+    }
+
+    #[test]
+    fn unsafe_needs_opt_in() {
+        let mut f = fix(vec![edit(0, 0, "x")]);
+        assert!(applicable(&f, &FixOptions::default()));
+        f.applicability = Applicability::Unsafe;
+        assert!(!applicable(&f, &FixOptions::default()));
+        assert!(applicable(&f, &FixOptions { unsafe_fixes: true }));
+    }
+
+    #[test]
+    fn diff_headers() {
+        let d = unified_diff(Path::new("./src/a.rs"), "a\nb\n", "a\nc\n");
+        assert!(d.starts_with("--- a/src/a.rs\n+++ b/src/a.rs\n@@"), "{d}");
+        assert!(d.contains("-b\n+c\n"), "{d}");
+        assert_eq!(unified_diff(Path::new("x.rs"), "same", "same"), "");
+    }
+}
