@@ -4,7 +4,9 @@
 //! emitter or fixer. [`lint`] is the whole pipeline for one source text and
 //! does no IO.
 
+pub mod cli;
 pub mod diagnostic;
+pub mod driver;
 pub mod emit;
 pub mod fix;
 pub mod frontend;
@@ -12,6 +14,7 @@ pub mod model;
 pub mod rules;
 pub mod source;
 pub mod suppress;
+pub mod walk;
 
 use diagnostic::Diagnostic;
 use source::{Language, SourceFile, Span};

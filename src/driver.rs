@@ -1,0 +1,553 @@
+//! Checking files on disk: the IO side of the linter, shared by the
+//! `halfpixel` CLI, `cargo halfpixel` and any future editor integration.
+//!
+//! [`check_paths`] walks the given paths ([`crate::walk`]), reads and lints
+//! every file in parallel (rayon, on threads with a [`STACK_SIZE`] stack),
+//! optionally applies fixes, and returns the results sorted by path, so the
+//! output does not depend on scheduling. [`check_source`] lints one text with
+//! the same guards (nesting limit, caught panics) and no IO.
+//!
+//! Bad input never stops a run:
+//! - a file that is not UTF-8, cannot be read, or is a broken symlink
+//!   becomes an [`InputError`] and is skipped;
+//! - a file nested deeper than [`MAX_NESTING`] brackets is reported as a
+//!   problem (`analysed: false`) without being parsed;
+//! - a panic while linting a file is caught and becomes an
+//!   [`InputErrorKind::Internal`] error naming the file (exit status 2).
+//!   For tests, the environment variable `HALFPIXEL_INTERNAL_TEST_PANIC`
+//!   set to a file name makes the driver panic on files of that name.
+
+use std::cell::{Cell, RefCell};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use rayon::prelude::*;
+
+use crate::emit::{FileOutput, InputError, InputErrorKind};
+use crate::fix::{self, FixOptions};
+use crate::source::{Language, SourceFile};
+use crate::walk::{self, FoundFile};
+use crate::{FileReport, Problem, RuleFilter};
+
+/// Stack size of the linting threads: deep but legal nesting must not
+/// overflow the stack.
+pub const STACK_SIZE: usize = 256 << 20;
+
+/// Bracket nesting beyond which a file is not parsed but reported as too
+/// deeply nested.
+pub const MAX_NESTING: usize = 1000;
+
+/// Hidden test hook: a file name on which the driver panics.
+pub const TEST_PANIC_ENV: &str = "HALFPIXEL_INTERNAL_TEST_PANIC";
+
+/// What to do with fixes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FixMode {
+    /// Report only.
+    #[default]
+    Off,
+    /// Apply fixes and write the files (`--fix`).
+    Write,
+    /// Compute fixes and keep a unified diff; write nothing (`--diff`).
+    Diff,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct CheckOptions {
+    pub filter: RuleFilter,
+    /// `--exclude` globs.
+    pub exclude: Vec<String>,
+    pub fix: FixMode,
+    pub unsafe_fixes: bool,
+}
+
+/// How one file went.
+#[derive(Clone, Debug)]
+pub enum Outcome {
+    /// The file was read and linted (possibly with parse problems).
+    Linted {
+        /// The text linted last (after fixes with `--fix`). Emptied when
+        /// there is nothing to report, to keep memory flat on large trees.
+        source: SourceFile,
+        report: FileReport,
+        /// How many fixes were applied (`--fix`) or would be (`--diff`).
+        fixes: usize,
+        /// The unified diff (`--diff`, when the file would change).
+        diff: Option<String>,
+        /// Fixes were computed but discarded or could not be written.
+        fix_error: Option<String>,
+    },
+    /// The file could not be linted at all.
+    Failed(InputError),
+}
+
+#[derive(Clone, Debug)]
+pub struct FileResult {
+    pub path: PathBuf,
+    pub language: Language,
+    /// Named on the command line.
+    pub explicit: bool,
+    pub outcome: Outcome,
+}
+
+impl FileResult {
+    /// Why the file was not analysed, if it was not.
+    pub fn skip_reason(&self) -> Option<String> {
+        match &self.outcome {
+            Outcome::Failed(e) => Some(e.message.clone()),
+            Outcome::Linted { source, report, .. } if !report.analysed => Some(
+                report
+                    .problems
+                    .first()
+                    .map(|p| problem_text(source, p))
+                    .unwrap_or_else(|| "not analysed".to_string()),
+            ),
+            Outcome::Linted { .. } => None,
+        }
+    }
+}
+
+fn problem_text(source: &SourceFile, p: &Problem) -> String {
+    match p.span {
+        Some(span) if !source.text.is_empty() && span.start <= source.text.len() => {
+            let lc = source.line_col(span.start);
+            format!("{}:{}: {}", lc.line, lc.column, p.message)
+        }
+        _ => p.message.clone(),
+    }
+}
+
+/// Files analysed and skipped for one language.
+#[derive(Clone, Debug, Default)]
+pub struct LanguageStats {
+    pub analysed: usize,
+    /// Path and reason of each skipped file.
+    pub skipped: Vec<(PathBuf, String)>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Statistics {
+    pub rust: LanguageStats,
+    pub wgsl: LanguageStats,
+    /// Findings per rule id (after suppressions, fixes applied).
+    pub findings: BTreeMap<&'static str, usize>,
+}
+
+/// The result of a run.
+#[derive(Clone, Debug, Default)]
+pub struct CheckRun {
+    /// Sorted by path.
+    pub files: Vec<FileResult>,
+    /// Paths named on the command line that do not exist, cannot be read or
+    /// are not files or folders (exit status 2).
+    pub path_errors: Vec<InputError>,
+    pub fix_mode: FixMode,
+}
+
+impl CheckRun {
+    /// The linted files, for [`crate::emit::emit_with_errors`].
+    pub fn outputs(&self) -> Vec<FileOutput<'_>> {
+        self.files
+            .iter()
+            .filter_map(|f| match &f.outcome {
+                Outcome::Linted { source, report, .. } => Some(FileOutput { source, report }),
+                Outcome::Failed(_) => None,
+            })
+            .collect()
+    }
+
+    /// Every input error: path errors and files that could not be linted,
+    /// sorted by path.
+    pub fn input_errors(&self) -> Vec<InputError> {
+        let mut v: Vec<InputError> = self.path_errors.clone();
+        v.extend(self.files.iter().filter_map(|f| match &f.outcome {
+            Outcome::Failed(e) => Some(e.clone()),
+            Outcome::Linted { .. } => None,
+        }));
+        v.sort_by(|a, b| a.path.cmp(&b.path));
+        v
+    }
+
+    /// Any internal error (caught panic) or bad path on the command line.
+    pub fn has_fatal(&self) -> bool {
+        !self.path_errors.is_empty()
+            || self.files.iter().any(
+                |f| matches!(&f.outcome, Outcome::Failed(e) if e.kind == InputErrorKind::Internal),
+            )
+    }
+
+    /// Findings left to report (after fixes, with `--fix`).
+    pub fn findings(&self) -> usize {
+        self.files
+            .iter()
+            .map(|f| match &f.outcome {
+                Outcome::Linted { report, .. } => report.diagnostics.len(),
+                Outcome::Failed(_) => 0,
+            })
+            .sum()
+    }
+
+    /// Files that could not be (fully) checked: input errors, parse
+    /// problems, fixes that could not be applied.
+    pub fn errors(&self) -> usize {
+        self.path_errors.len()
+            + self
+                .files
+                .iter()
+                .map(|f| match &f.outcome {
+                    Outcome::Linted {
+                        report, fix_error, ..
+                    } => report.problems.len() + usize::from(fix_error.is_some()),
+                    Outcome::Failed(_) => 1,
+                })
+                .sum::<usize>()
+    }
+
+    /// Files that `--diff` would change.
+    pub fn diffs(&self) -> usize {
+        self.files
+            .iter()
+            .filter(|f| matches!(&f.outcome, Outcome::Linted { diff: Some(_), .. }))
+            .count()
+    }
+
+    /// Fixes applied (`--fix`) or that would be (`--diff`).
+    pub fn fixes(&self) -> usize {
+        self.files
+            .iter()
+            .map(|f| match &f.outcome {
+                Outcome::Linted { fixes, .. } => *fixes,
+                Outcome::Failed(_) => 0,
+            })
+            .sum()
+    }
+
+    /// The exit status policy:
+    /// - 2: a path on the command line is missing or unreadable, or the
+    ///   linter failed internally on some file (a caught panic);
+    /// - 1: findings, or a file that could not be checked (parse error, not
+    ///   UTF-8, unreadable, too deeply nested, fixes not applicable); with
+    ///   `--diff`, a file that would change or could not be checked;
+    /// - 0: otherwise.
+    pub fn exit_code(&self) -> i32 {
+        if self.has_fatal() {
+            2
+        } else if self.errors() > 0 {
+            1
+        } else if self.fix_mode == FixMode::Diff {
+            i32::from(self.diffs() > 0)
+        } else {
+            i32::from(self.findings() > 0)
+        }
+    }
+
+    pub fn statistics(&self) -> Statistics {
+        let mut s = Statistics::default();
+        for f in &self.files {
+            let lang = match f.language {
+                Language::Rust => &mut s.rust,
+                Language::Wgsl => &mut s.wgsl,
+            };
+            match f.skip_reason() {
+                Some(reason) => lang.skipped.push((f.path.clone(), reason)),
+                None => lang.analysed += 1,
+            }
+            if let Outcome::Linted { report, .. } = &f.outcome {
+                for d in &report.diagnostics {
+                    *s.findings.entry(d.rule).or_default() += 1;
+                }
+            }
+        }
+        for e in &self.path_errors {
+            let lang = match Language::from_path(&e.path) {
+                Some(Language::Wgsl) => &mut s.wgsl,
+                Some(Language::Rust) => &mut s.rust,
+                None => continue,
+            };
+            lang.skipped.push((e.path.clone(), e.message.clone()));
+        }
+        s
+    }
+}
+
+/// Walks `paths`, lints every file found, applies fixes per `opts`.
+/// Fails only on an invalid `--exclude` glob.
+pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, globset::Error> {
+    let excludes = walk::build_excludes(&opts.exclude)?;
+    let walked = walk::walk(paths, &excludes);
+    let mut run = CheckRun {
+        fix_mode: opts.fix,
+        ..CheckRun::default()
+    };
+    let mut extra = Vec::new();
+    for e in walked.errors {
+        let err = InputError::new(&e.path, InputErrorKind::Unreadable, e.message);
+        if e.explicit {
+            run.path_errors.push(err);
+        } else {
+            extra.push(FileResult {
+                path: e.path,
+                language: e.language.unwrap_or(Language::Rust),
+                explicit: false,
+                outcome: Outcome::Failed(err),
+            });
+        }
+    }
+    run.files = check_files(&walked.files, opts);
+    run.files.extend(extra);
+    run.files.sort_by(|a, b| a.path.cmp(&b.path));
+    // An explicit file that cannot be read is an error on the command line.
+    let (bad, files): (Vec<_>, Vec<_>) =
+        std::mem::take(&mut run.files).into_iter().partition(|f| {
+            f.explicit
+                && matches!(&f.outcome, Outcome::Failed(e) if e.kind == InputErrorKind::Unreadable)
+        });
+    run.files = files;
+    for f in bad {
+        if let Outcome::Failed(e) = f.outcome {
+            run.path_errors.push(e);
+        }
+    }
+    Ok(run)
+}
+
+/// Lints `files` in parallel; the result is in the order of `files`.
+pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> {
+    install_panic_hook();
+    let panic_on = std::env::var_os(TEST_PANIC_ENV);
+    let work = || {
+        files
+            .par_iter()
+            .map(|f| check_file(f, opts, panic_on.as_deref()))
+            .collect()
+    };
+    match rayon::ThreadPoolBuilder::new()
+        .stack_size(STACK_SIZE)
+        .thread_name(|i| format!("halfpixel-lint-{i}"))
+        .build()
+    {
+        Ok(pool) => pool.install(work),
+        Err(_) => work(),
+    }
+}
+
+fn check_file(
+    f: &FoundFile,
+    opts: &CheckOptions,
+    panic_on: Option<&std::ffi::OsStr>,
+) -> FileResult {
+    let result = |outcome| FileResult {
+        path: f.path.clone(),
+        language: f.language,
+        explicit: f.explicit,
+        outcome,
+    };
+    let fail =
+        |kind, message: String| result(Outcome::Failed(InputError::new(&f.path, kind, message)));
+    let bytes = match std::fs::read(&f.path) {
+        Ok(b) => b,
+        Err(e) => {
+            return fail(
+                InputErrorKind::Unreadable,
+                format!("cannot read file: {}", io_message(&e)),
+            )
+        }
+    };
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            let at = e.utf8_error().valid_up_to();
+            return fail(
+                InputErrorKind::NotUtf8,
+                format!("not valid UTF-8 (first invalid byte at offset {at}); skipped"),
+            );
+        }
+    };
+    let source = SourceFile::new(&f.path, f.language, text);
+    let test_panic = panic_on.is_some_and(|n| f.path.file_name() == Some(n));
+    let linted = guarded(&f.path, || {
+        if test_panic {
+            panic!("test panic requested by {TEST_PANIC_ENV}");
+        }
+        lint_or_fix(&source, opts)
+    });
+    match linted {
+        Ok((report, fixed_text, fixes, diff, fix_error)) => {
+            let mut source = match fixed_text {
+                Some(t) => SourceFile::new(&f.path, f.language, t),
+                None => source,
+            };
+            if report.diagnostics.is_empty() && report.problems.is_empty() {
+                source = SourceFile::new(&f.path, f.language, String::new());
+            }
+            result(Outcome::Linted {
+                source,
+                report,
+                fixes,
+                diff,
+                fix_error,
+            })
+        }
+        Err(message) => fail(InputErrorKind::Internal, message),
+    }
+}
+
+type Linted = (
+    FileReport,
+    Option<String>,
+    usize,
+    Option<String>,
+    Option<String>,
+);
+
+fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
+    if let Some(report) = nesting_guard(source) {
+        return (report, None, 0, None, None);
+    }
+    let filter = &opts.filter;
+    let out = match opts.fix {
+        FixMode::Off => (lint(source, filter), None, 0, None, None),
+        FixMode::Write | FixMode::Diff => {
+            let outcome = fix::fix_source(
+                source,
+                filter,
+                &FixOptions {
+                    unsafe_fixes: opts.unsafe_fixes,
+                },
+            );
+            let mut fix_error = outcome.error.clone();
+            let changed = outcome.is_changed();
+            let mut diff = None;
+            let mut fixed_text = None;
+            let mut fixes = outcome.applied;
+            if changed && opts.fix == FixMode::Diff {
+                diff = Some(fix::unified_diff(
+                    &source.path,
+                    &outcome.original,
+                    &outcome.fixed,
+                ));
+            } else if changed {
+                match fix::write_if_changed(&source.path, &outcome.fixed) {
+                    Ok(_) => fixed_text = Some(outcome.fixed.clone()),
+                    Err(e) => {
+                        fix_error = Some(format!("cannot write fixes: {}", io_message(&e)));
+                        fixes = 0;
+                    }
+                }
+            }
+            let report = if fixed_text.is_some() || opts.fix == FixMode::Diff {
+                outcome.report
+            } else {
+                lint(source, filter)
+            };
+            (clean_report(report), fixed_text, fixes, diff, fix_error)
+        }
+    };
+    if source.language == Language::Rust {
+        proc_macro2::extra::invalidate_current_thread_spans();
+    }
+    out
+}
+
+/// A report from the library, with `unused-suppression` findings dropped
+/// when the file was not fully analysed (a parse error leaves every
+/// suppression looking unused).
+fn clean_report(mut report: FileReport) -> FileReport {
+    if !report.problems.is_empty() {
+        report
+            .diagnostics
+            .retain(|d| d.rule != crate::rules::UNUSED_SUPPRESSION);
+    }
+    report
+}
+
+fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
+    clean_report(crate::lint(source, filter))
+}
+
+/// A report for a file nested too deeply to parse safely, or `None`.
+fn nesting_guard(source: &SourceFile) -> Option<FileReport> {
+    let (_, depth) = crate::suppress::lex(&source.text);
+    (depth > MAX_NESTING).then(|| FileReport {
+        diagnostics: Vec::new(),
+        problems: vec![Problem {
+            message: format!(
+                "brackets nested {depth} levels deep (limit {MAX_NESTING}); file not parsed"
+            ),
+            span: None,
+        }],
+        analysed: false,
+    })
+}
+
+/// Lints one source text with the driver's guards: the nesting limit and a
+/// caught panic (reported as `Err` with a message naming the file). Runs on
+/// the calling thread: callers with deep inputs should give it a large stack.
+pub fn check_source(source: &SourceFile, filter: &RuleFilter) -> Result<FileReport, String> {
+    install_panic_hook();
+    guarded(&source.path, || {
+        nesting_guard(source).unwrap_or_else(|| lint(source, filter))
+    })
+}
+
+fn io_message(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file or directory".to_string(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+        _ => e.to_string(),
+    }
+}
+
+thread_local! {
+    static IN_GUARD: Cell<bool> = const { Cell::new(false) };
+    static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Installs (once) a panic hook that, inside [`guarded`], records the panic
+/// message and location instead of printing them; elsewhere it defers to
+/// the previous hook.
+fn install_panic_hook() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_GUARD.with(Cell::get) {
+                let msg = if let Some(s) = info.payload().downcast_ref::<&str>() {
+                    (*s).to_string()
+                } else if let Some(s) = info.payload().downcast_ref::<String>() {
+                    s.clone()
+                } else {
+                    "unknown panic payload".to_string()
+                };
+                let at = info
+                    .location()
+                    .map(|l| format!(" at {}:{}", l.file(), l.line()))
+                    .unwrap_or_default();
+                LAST_PANIC.with(|p| *p.borrow_mut() = Some(format!("{msg}{at}")));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+fn guarded<T>(path: &Path, f: impl FnOnce() -> T) -> Result<T, String> {
+    let was = IN_GUARD.with(|g| g.replace(true));
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    IN_GUARD.with(|g| g.set(was));
+    r.map_err(|payload| {
+        let recorded = LAST_PANIC.with(|p| p.borrow_mut().take());
+        let msg = recorded.unwrap_or_else(|| {
+            payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".to_string())
+        });
+        format!(
+            "internal error while linting {}: the linter panicked: {msg}; please report this bug",
+            path.display()
+        )
+    })
+}
