@@ -1,13 +1,968 @@
-//! Rust front end (syn). Not yet written.
+//! Rust front end: syn → [`Model`].
+//!
+//! Every `fn` (free, in `impl` and `trait` blocks, nested) becomes one
+//! [`Function`]; closures are lowered into the function that contains them,
+//! with their parameters as bindings. Names are resolved lexically to the
+//! nearest binding in scope; what is not a binding stays a `Name`.
+//! Types come from annotations, literals, casts and a few well-known methods
+//! and constructors (glam, image); what cannot be told stays unknown.
 
 use super::Lowered;
-use crate::model::Model;
-use crate::source::SourceFile;
+use crate::model::{
+    BinOp, Binding, BindingId, Builtin, ExprId, ExprKind, FunctionBuilder, Model, Origin, Scalar,
+    Ty,
+};
+use crate::source::{SourceFile, Span};
+use crate::Problem;
+use syn::spanned::Spanned;
+use syn::visit::Visit;
 
-pub fn lower(_source: &SourceFile) -> Lowered {
-    Lowered {
-        model: Model::default(),
-        problems: Vec::new(),
-        analysed: true,
+pub fn lower(source: &SourceFile) -> Lowered {
+    let (offset, content) = strip_prelude(&source.text);
+    let parsed = syn::parse_str::<syn::File>(content);
+    let lowered = match parsed {
+        Ok(file) => {
+            let mut collector = Collector {
+                offset,
+                functions: Vec::new(),
+            };
+            collector.visit_file(&file);
+            Lowered {
+                model: Model {
+                    functions: collector.functions,
+                },
+                problems: Vec::new(),
+                analysed: true,
+            }
+        }
+        Err(err) => {
+            let span = byte_span(err.span(), offset);
+            Lowered {
+                model: Model::default(),
+                problems: vec![Problem {
+                    message: format!("could not parse Rust: {err}"),
+                    span: Some(Span::new(span.start, span.start.max(span.end))),
+                }],
+                analysed: false,
+            }
+        }
+    };
+    proc_macro2::extra::invalidate_current_thread_spans();
+    lowered
+}
+
+/// What `syn::parse_file` strips before parsing: a byte-order mark and a
+/// shebang line. Returns the offset of the rest and the rest.
+fn strip_prelude(text: &str) -> (usize, &str) {
+    let mut offset = 0;
+    if text.starts_with('\u{feff}') {
+        offset = '\u{feff}'.len_utf8();
+    }
+    let rest = &text[offset..];
+    if let Some(after) = rest.strip_prefix("#!") {
+        if !after.trim_start().starts_with('[') {
+            let line_end = rest.find('\n').unwrap_or(rest.len());
+            offset += line_end;
+        }
+    }
+    (offset, &text[offset..])
+}
+
+fn byte_span(span: proc_macro2::Span, offset: usize) -> Span {
+    let range = span.byte_range();
+    Span::new(range.start + offset, range.end + offset)
+}
+
+struct Collector {
+    offset: usize,
+    functions: Vec<crate::model::Function>,
+}
+
+impl Collector {
+    fn lower_fn(
+        &mut self,
+        name: String,
+        sig: &syn::Signature,
+        attrs: &[syn::Attribute],
+        body: &syn::Block,
+    ) {
+        let _ = attrs;
+        let mut lowerer = Lowerer {
+            b: FunctionBuilder::new(name, None),
+            scopes: vec![Vec::new()],
+            offset: self.offset,
+        };
+        for input in &sig.inputs {
+            if let syn::FnArg::Typed(pt) = input {
+                let builtin = spirv_builtin(&pt.attrs);
+                let origin = builtin.map(Origin::Builtin).unwrap_or(Origin::Param);
+                let ty = type_of(&pt.ty);
+                lowerer.bind_pat(&pt.pat, Some(ty), true, &|_| origin.clone());
+            }
+        }
+        lowerer.block(body);
+        self.functions.push(lowerer.b.finish());
+    }
+}
+
+impl<'ast> Visit<'ast> for Collector {
+    fn visit_item_fn(&mut self, f: &'ast syn::ItemFn) {
+        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, &f.block);
+        syn::visit::visit_item_fn(self, f);
+    }
+
+    fn visit_impl_item_fn(&mut self, f: &'ast syn::ImplItemFn) {
+        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, &f.block);
+        syn::visit::visit_impl_item_fn(self, f);
+    }
+
+    fn visit_trait_item_fn(&mut self, f: &'ast syn::TraitItemFn) {
+        if let Some(block) = &f.default {
+            self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, block);
+        }
+        syn::visit::visit_trait_item_fn(self, f);
+    }
+}
+
+/// rust-gpu entry-point parameters: `#[spirv(frag_coord)]`,
+/// `#[spirv(global_invocation_id)]`, `#[spirv(vertex_index)]`.
+fn spirv_builtin(attrs: &[syn::Attribute]) -> Option<Builtin> {
+    for attr in attrs {
+        if !attr.path().is_ident("spirv") {
+            continue;
+        }
+        let tokens = attr.meta.require_list().ok()?.tokens.to_string();
+        for word in tokens.split(|c: char| !c.is_alphanumeric() && c != '_') {
+            match word {
+                "frag_coord" => return Some(Builtin::FragPosition),
+                "global_invocation_id" | "local_invocation_id" | "workgroup_id" => {
+                    return Some(Builtin::InvocationId)
+                }
+                "vertex_index" | "instance_index" => return Some(Builtin::VertexIndex),
+                _ => {}
+            }
+        }
+    }
+    None
+}
+
+/// The model type of a written Rust type.
+pub fn type_of(ty: &syn::Type) -> Ty {
+    match ty {
+        syn::Type::Path(p) => match p.path.segments.last() {
+            Some(seg) => type_named(&seg.ident.to_string()),
+            None => Ty::UNKNOWN,
+        },
+        syn::Type::Reference(r) => type_of(&r.elem),
+        syn::Type::Paren(p) => type_of(&p.elem),
+        syn::Type::Group(g) => type_of(&g.elem),
+        _ => Ty::UNKNOWN,
+    }
+}
+
+pub fn type_named(name: &str) -> Ty {
+    let vector = |scalar, width| Ty { scalar, width };
+    match name {
+        "u8" | "u16" | "u32" | "u64" | "u128" | "usize" => Ty::int(false),
+        "i8" | "i16" | "i32" | "i64" | "i128" | "isize" => Ty::int(true),
+        "f32" | "f64" => Ty::FLOAT,
+        "bool" => Ty {
+            scalar: Scalar::Bool,
+            width: 1,
+        },
+        _ => {
+            let (prefix, width) = match name.strip_suffix(['2', '3', '4']) {
+                Some(prefix) => (prefix, name.as_bytes()[name.len() - 1] - b'0'),
+                None => return Ty::UNKNOWN,
+            };
+            match prefix {
+                "Vec" | "DVec" | "Vec3A" => vector(Scalar::Float, width),
+                "UVec" | "U64Vec" | "USizeVec" | "U16Vec" | "U8Vec" => {
+                    vector(Scalar::Int { signed: false }, width)
+                }
+                "IVec" | "I64Vec" | "I16Vec" | "I8Vec" => {
+                    vector(Scalar::Int { signed: true }, width)
+                }
+                _ => Ty::UNKNOWN,
+            }
+        }
+    }
+}
+
+struct Lowerer {
+    b: FunctionBuilder,
+    scopes: Vec<Vec<(String, BindingId)>>,
+    offset: usize,
+}
+
+impl Lowerer {
+    fn span(&self, node: &impl Spanned) -> Span {
+        byte_span(node.span(), self.offset)
+    }
+
+    fn lookup(&self, name: &str) -> Option<BindingId> {
+        self.scopes
+            .iter()
+            .rev()
+            .flat_map(|s| s.iter().rev())
+            .find(|(n, _)| n == name)
+            .map(|(_, id)| *id)
+    }
+
+    fn declare(&mut self, name: String, binding: BindingId) {
+        self.scopes
+            .last_mut()
+            .expect("a scope")
+            .push((name, binding));
+    }
+
+    fn push(&mut self, kind: ExprKind, span: Span, ty: Ty) -> ExprId {
+        self.b.push(kind, span, ty)
+    }
+
+    fn ty(&self, id: ExprId) -> Ty {
+        self.b.function.exprs[id].ty
+    }
+
+    fn with_scope<T>(&mut self, f: impl FnOnce(&mut Self) -> T) -> T {
+        self.scopes.push(Vec::new());
+        let out = f(self);
+        self.scopes.pop();
+        out
+    }
+
+    /// Binds every identifier in `pat`. `origin_of(i)` gives the origin of the
+    /// `i`-th identifier in a tuple pattern (0 for a plain identifier).
+    fn bind_pat(
+        &mut self,
+        pat: &syn::Pat,
+        ty: Option<Ty>,
+        annotated: bool,
+        origin_of: &dyn Fn(usize) -> Origin,
+    ) {
+        match pat {
+            syn::Pat::Ident(pi) => {
+                let origin = origin_of(0);
+                let index_like = matches!(
+                    origin,
+                    Origin::RangeIndex { .. }
+                        | Origin::Enumerate { .. }
+                        | Origin::PixelCoord { .. }
+                );
+                let ty = match ty {
+                    Some(t) if t.is_known() => t,
+                    _ if index_like => Ty::int(false),
+                    _ => Ty::UNKNOWN,
+                };
+                let name = pi.ident.to_string();
+                let id = self.b.bind(Binding {
+                    name: name.clone(),
+                    span: self.span(&pi.ident),
+                    ty,
+                    origin,
+                    mutated: false,
+                    annotated: annotated && ty.is_known(),
+                });
+                self.declare(name, id);
+                if let Some((_, sub)) = &pi.subpat {
+                    self.bind_pat(sub, None, false, &|_| Origin::Opaque);
+                }
+            }
+            syn::Pat::Type(pt) => {
+                let ty = type_of(&pt.ty);
+                self.bind_pat(&pt.pat, Some(ty), true, origin_of);
+            }
+            syn::Pat::Tuple(t) => {
+                let tys = ty_elems(ty, t.elems.len());
+                for (i, elem) in t.elems.iter().enumerate() {
+                    let origin = origin_of(i);
+                    self.bind_pat(elem, tys[i], annotated, &|_| origin.clone());
+                }
+            }
+            syn::Pat::Paren(p) => self.bind_pat(&p.pat, ty, annotated, origin_of),
+            syn::Pat::Reference(r) => self.bind_pat(&r.pat, ty, annotated, origin_of),
+            _ => self.bind_opaque(pat),
+        }
+    }
+
+    fn bind_opaque(&mut self, pat: &syn::Pat) {
+        struct Idents<'a>(&'a mut Vec<syn::Ident>);
+        impl<'ast> Visit<'ast> for Idents<'_> {
+            fn visit_pat_ident(&mut self, pi: &'ast syn::PatIdent) {
+                self.0.push(pi.ident.clone());
+                syn::visit::visit_pat_ident(self, pi);
+            }
+        }
+        let mut idents = Vec::new();
+        Idents(&mut idents).visit_pat(pat);
+        for ident in idents {
+            let name = ident.to_string();
+            let id = self.b.bind(Binding {
+                name: name.clone(),
+                span: self.span(&ident),
+                ty: Ty::UNKNOWN,
+                origin: Origin::Opaque,
+                mutated: false,
+                annotated: false,
+            });
+            self.declare(name, id);
+        }
+    }
+
+    fn block(&mut self, block: &syn::Block) -> Vec<ExprId> {
+        self.with_scope(|this| {
+            let mut ids = Vec::new();
+            for stmt in &block.stmts {
+                ids.extend(this.stmt(stmt));
+            }
+            ids
+        })
+    }
+
+    fn stmt(&mut self, stmt: &syn::Stmt) -> Option<ExprId> {
+        match stmt {
+            syn::Stmt::Local(local) => {
+                let init = local.init.as_ref().map(|i| {
+                    let id = self.expr(&i.expr);
+                    if let Some((_, diverge)) = &i.diverge {
+                        self.expr(diverge);
+                    }
+                    id
+                });
+                self.bind_let(&local.pat, init);
+                init
+            }
+            syn::Stmt::Expr(e, _) => Some(self.expr(e)),
+            syn::Stmt::Macro(m) => self.mac(&m.mac),
+            syn::Stmt::Item(_) => None,
+        }
+    }
+
+    fn bind_let(&mut self, pat: &syn::Pat, init: Option<ExprId>) {
+        let (pat, ty, annotated) = match pat {
+            syn::Pat::Type(pt) => (&*pt.pat, Some(type_of(&pt.ty)), true),
+            other => (other, None, false),
+        };
+        match (pat, init) {
+            (syn::Pat::Tuple(t), Some(init)) => {
+                let parts = self.tuple_parts(init, t.elems.len());
+                let tys = ty_elems(ty, t.elems.len());
+                for (i, elem) in t.elems.iter().enumerate() {
+                    let part = parts.as_ref().map(|p| p[i]);
+                    let elem_ty = known_or(tys[i], part.map(|p| self.ty(p)));
+                    let origin = match part {
+                        Some(p) => Origin::Let { init: Some(p) },
+                        None => Origin::Opaque,
+                    };
+                    self.bind_pat(elem, elem_ty, annotated, &|_| origin.clone());
+                }
+            }
+            (syn::Pat::Ident(_), _) => {
+                let ty = known_or(ty, init.map(|i| self.ty(i)));
+                self.bind_pat(pat, ty, annotated, &|_| Origin::Let { init });
+            }
+            _ => self.bind_opaque(pat),
+        }
+    }
+
+    /// The elements of a tuple expression, looking through parentheses.
+    fn tuple_parts(&self, id: ExprId, n: usize) -> Option<Vec<ExprId>> {
+        match &self.b.function.exprs[id].kind {
+            ExprKind::Paren(inner) => self.tuple_parts(*inner, n),
+            ExprKind::Call(name, args) if name == "(tuple)" && args.len() == n => {
+                Some(args.clone())
+            }
+            _ => None,
+        }
+    }
+
+    fn exprs<'a>(&mut self, es: impl IntoIterator<Item = &'a syn::Expr>) -> Vec<ExprId> {
+        es.into_iter().map(|e| self.expr(e)).collect()
+    }
+
+    fn mac(&mut self, mac: &syn::Macro) -> Option<ExprId> {
+        use syn::parse::Parser;
+        let parser = syn::punctuated::Punctuated::<syn::Expr, syn::Token![,]>::parse_terminated;
+        let args = parser.parse2(mac.tokens.clone()).ok()?;
+        let ids = self.exprs(args.iter());
+        Some(self.push(ExprKind::Other(ids), self.span(mac), Ty::UNKNOWN))
+    }
+
+    fn expr(&mut self, e: &syn::Expr) -> ExprId {
+        use syn::Expr as E;
+        let span = self.span(e);
+        match e {
+            E::Lit(l) => self.lit(&l.lit, span),
+            E::Path(p) => {
+                if p.qself.is_none() && p.path.segments.len() == 1 {
+                    let name = p.path.segments[0].ident.to_string();
+                    if let Some(b) = self.lookup(&name) {
+                        let ty = self.b.function.bindings[b].ty;
+                        return self.push(ExprKind::Var(b), span, ty);
+                    }
+                }
+                let name = path_name(&p.path);
+                self.push(ExprKind::Name(name), span, Ty::UNKNOWN)
+            }
+            E::Paren(p) => {
+                let inner = self.expr(&p.expr);
+                let ty = self.ty(inner);
+                self.push(ExprKind::Paren(inner), span, ty)
+            }
+            E::Group(g) => self.expr(&g.expr),
+            E::Binary(bin) => self.binary(bin, span),
+            E::Unary(u) => {
+                let inner = self.expr(&u.expr);
+                let ty = self.ty(inner);
+                match u.op {
+                    syn::UnOp::Neg(_) => self.push(ExprKind::Neg(inner), span, ty),
+                    syn::UnOp::Deref(_) => self.push(ExprKind::Paren(inner), span, ty),
+                    _ => self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN),
+                }
+            }
+            E::Cast(c) => {
+                let inner = self.expr(&c.expr);
+                let ty = type_of(&c.ty);
+                self.push(ExprKind::Cast(inner), span, ty)
+            }
+            E::Field(f) => {
+                let base = self.expr(&f.base);
+                let name = match &f.member {
+                    syn::Member::Named(i) => i.to_string(),
+                    syn::Member::Unnamed(i) => i.index.to_string(),
+                };
+                let base_ty = self.ty(base);
+                let ty = if base_ty.width > 1 && is_swizzle(&name) {
+                    Ty {
+                        scalar: base_ty.scalar,
+                        width: name.len() as u8,
+                    }
+                } else {
+                    Ty::UNKNOWN
+                };
+                self.push(ExprKind::Field(base, name), span, ty)
+            }
+            E::MethodCall(m) => self.method(m, span),
+            E::Call(c) => {
+                let name = match &*c.func {
+                    E::Path(p) => path_name(&p.path),
+                    _ => String::new(),
+                };
+                if name.is_empty() {
+                    let mut ids = vec![self.expr(&c.func)];
+                    ids.extend(self.exprs(c.args.iter()));
+                    return self.push(ExprKind::Other(ids), span, Ty::UNKNOWN);
+                }
+                let args = self.exprs(c.args.iter());
+                let ty = call_type(&name, args.len());
+                if let Some(target) = conversion_target(&name) {
+                    if args.len() == 1 {
+                        return self.push(ExprKind::Cast(args[0]), span, target);
+                    }
+                }
+                self.push(ExprKind::Call(name, args), span, ty)
+            }
+            E::Index(i) => {
+                let base = self.expr(&i.expr);
+                let index = self.expr(&i.index);
+                self.push(ExprKind::Index(base, index), span, Ty::UNKNOWN)
+            }
+            E::Range(r) => {
+                let start = r.start.as_ref().map(|s| self.expr(s));
+                let end = r.end.as_ref().map(|s| self.expr(s));
+                let inclusive = matches!(r.limits, syn::RangeLimits::Closed(_));
+                let ty = start.or(end).map(|i| self.ty(i)).unwrap_or(Ty::UNKNOWN);
+                self.push(
+                    ExprKind::Range {
+                        start,
+                        end,
+                        inclusive,
+                    },
+                    span,
+                    ty,
+                )
+            }
+            E::Assign(a) => {
+                let lhs = self.expr(&a.left);
+                let rhs = self.expr(&a.right);
+                self.mark_mutated(lhs);
+                self.push(ExprKind::Assign(BinOp::Other, lhs, rhs), span, Ty::UNKNOWN)
+            }
+            E::Tuple(t) => {
+                let ids = self.exprs(t.elems.iter());
+                self.push(ExprKind::Call("(tuple)".into(), ids), span, Ty::UNKNOWN)
+            }
+            E::Array(a) => {
+                let ids = self.exprs(a.elems.iter());
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Reference(r) => {
+                let inner = self.expr(&r.expr);
+                if r.mutability.is_some() {
+                    self.mark_mutated(inner);
+                }
+                let ty = self.ty(inner);
+                self.push(ExprKind::Paren(inner), span, ty)
+            }
+            E::Block(b) => {
+                let ids = self.block(&b.block);
+                let ty = ids.last().map(|&i| self.ty(i)).unwrap_or(Ty::UNKNOWN);
+                self.push(ExprKind::Other(ids), span, ty)
+            }
+            E::Unsafe(b) => {
+                let ids = self.block(&b.block);
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::If(i) => {
+                let mut ids = vec![self.expr(&i.cond)];
+                ids.extend(self.block(&i.then_branch));
+                if let Some((_, els)) = &i.else_branch {
+                    ids.push(self.expr(els));
+                }
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Let(l) => {
+                let init = self.expr(&l.expr);
+                self.bind_opaque(&l.pat);
+                self.push(ExprKind::Other(vec![init]), span, Ty::UNKNOWN)
+            }
+            E::While(w) => self.with_scope(|this| {
+                let mut ids = vec![this.expr(&w.cond)];
+                ids.extend(this.block(&w.body));
+                this.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }),
+            E::Loop(l) => {
+                let ids = self.block(&l.body);
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::ForLoop(f) => {
+                let iter = self.expr(&f.expr);
+                self.with_scope(|this| {
+                    let origins = this.iteration_origins(iter);
+                    let elem_ty = this.iteration_type(iter);
+                    this.bind_pat(&f.pat, elem_ty, false, &|i| origins(i));
+                    let mut ids = vec![iter];
+                    ids.extend(this.block(&f.body));
+                    this.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+                })
+            }
+            E::Match(m) => {
+                let mut ids = vec![self.expr(&m.expr)];
+                for arm in &m.arms {
+                    self.with_scope(|this| {
+                        this.bind_opaque(&arm.pat);
+                        ids.push(this.expr(&arm.body));
+                    });
+                }
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Closure(c) => self.closure(c, span, None),
+            E::Return(r) => {
+                let ids = r.expr.iter().map(|e| self.expr(e)).collect();
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Break(b) => {
+                let ids = b.expr.iter().map(|e| self.expr(e)).collect();
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Try(t) => {
+                let inner = self.expr(&t.expr);
+                self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN)
+            }
+            E::Await(a) => {
+                let inner = self.expr(&a.base);
+                self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN)
+            }
+            E::Struct(s) => {
+                let mut ids: Vec<ExprId> = s.fields.iter().map(|f| self.expr(&f.expr)).collect();
+                if let Some(rest) = &s.rest {
+                    ids.push(self.expr(rest));
+                }
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Repeat(r) => {
+                let ids = vec![self.expr(&r.expr), self.expr(&r.len)];
+                self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
+            }
+            E::Macro(m) => match self.mac(&m.mac) {
+                Some(id) => id,
+                None => self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN),
+            },
+            _ => self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN),
+        }
+    }
+
+    fn lit(&mut self, lit: &syn::Lit, span: Span) -> ExprId {
+        match lit {
+            syn::Lit::Int(i) => {
+                let value = i.base10_digits().parse::<f64>().unwrap_or(f64::NAN);
+                let ty = match i.suffix() {
+                    "" => Ty::int(false),
+                    s => type_named(s),
+                };
+                self.push(
+                    ExprKind::Lit {
+                        value,
+                        is_float: false,
+                    },
+                    span,
+                    ty,
+                )
+            }
+            syn::Lit::Float(f) => {
+                let value = f.base10_digits().parse::<f64>().unwrap_or(f64::NAN);
+                self.push(
+                    ExprKind::Lit {
+                        value,
+                        is_float: true,
+                    },
+                    span,
+                    Ty::FLOAT,
+                )
+            }
+            _ => self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN),
+        }
+    }
+
+    fn binary(&mut self, bin: &syn::ExprBinary, span: Span) -> ExprId {
+        use syn::BinOp as B;
+        let lhs = self.expr(&bin.left);
+        let rhs = self.expr(&bin.right);
+        let (op, assign) = match bin.op {
+            B::Add(_) => (BinOp::Add, false),
+            B::Sub(_) => (BinOp::Sub, false),
+            B::Mul(_) => (BinOp::Mul, false),
+            B::Div(_) => (BinOp::Div, false),
+            B::Rem(_) => (BinOp::Rem, false),
+            B::Lt(_) => (BinOp::Lt, false),
+            B::Le(_) => (BinOp::Le, false),
+            B::Gt(_) => (BinOp::Gt, false),
+            B::Ge(_) => (BinOp::Ge, false),
+            B::Eq(_) => (BinOp::Eq, false),
+            B::Ne(_) => (BinOp::Ne, false),
+            B::AddAssign(_) => (BinOp::Add, true),
+            B::SubAssign(_) => (BinOp::Sub, true),
+            B::MulAssign(_) => (BinOp::Mul, true),
+            B::DivAssign(_) => (BinOp::Div, true),
+            B::RemAssign(_) => (BinOp::Rem, true),
+            _ => (BinOp::Other, false),
+        };
+        if assign
+            || matches!(
+                bin.op,
+                B::BitAndAssign(_)
+                    | B::BitOrAssign(_)
+                    | B::BitXorAssign(_)
+                    | B::ShlAssign(_)
+                    | B::ShrAssign(_)
+            )
+        {
+            self.mark_mutated(lhs);
+            return self.push(ExprKind::Assign(op, lhs, rhs), span, Ty::UNKNOWN);
+        }
+        let ty = if op.is_comparison() {
+            Ty {
+                scalar: Scalar::Bool,
+                width: 1,
+            }
+        } else {
+            arith_type(self.ty(lhs), self.ty(rhs))
+        };
+        self.push(ExprKind::Binary(op, lhs, rhs), span, ty)
+    }
+
+    fn method(&mut self, m: &syn::ExprMethodCall, span: Span) -> ExprId {
+        let recv = self.expr(&m.receiver);
+        let name = m.method.to_string();
+        let recv_ty = self.ty(recv);
+        let mut args = Vec::new();
+        for arg in &m.args {
+            let id = match arg {
+                syn::Expr::Closure(c) => {
+                    let source = self.closure_source(recv, &name);
+                    self.closure(c, self.span(c), source)
+                }
+                other => self.expr(other),
+            };
+            args.push(id);
+        }
+        let ty = method_type(&name, recv_ty, m.turbofish.as_ref());
+        if matches!(
+            name.as_str(),
+            "as_vec2"
+                | "as_vec3"
+                | "as_vec4"
+                | "as_dvec2"
+                | "as_dvec3"
+                | "as_uvec2"
+                | "as_uvec3"
+                | "as_ivec2"
+                | "as_ivec3"
+        ) && args.is_empty()
+        {
+            return self.push(ExprKind::Cast(recv), span, ty);
+        }
+        self.push(ExprKind::Method(recv, name, args), span, ty)
+    }
+
+    /// For a closure passed to `recv.method(|…| …)`, the iterator whose items
+    /// the closure receives: `(0..w).map(|x| …)`, `.enumerate().for_each(|(i, v)| …)`.
+    fn closure_source(&self, recv: ExprId, method: &str) -> Option<ExprId> {
+        const ITEM_METHODS: &[&str] = &[
+            "map",
+            "for_each",
+            "flat_map",
+            "filter_map",
+            "try_for_each",
+            "map_init",
+            "for_each_init",
+            "for_each_with",
+            "map_with",
+            "filter",
+            "any",
+            "all",
+            "find",
+        ];
+        ITEM_METHODS.contains(&method).then_some(recv)
+    }
+
+    fn closure(&mut self, c: &syn::ExprClosure, span: Span, source: Option<ExprId>) -> ExprId {
+        self.with_scope(|this| {
+            let first = this.b.function.bindings.len();
+            // `map_init`/`for_each_with` closures take an extra leading argument.
+            let item_param = c.inputs.len().saturating_sub(1);
+            for (i, input) in c.inputs.iter().enumerate() {
+                match source {
+                    Some(iter) if i == item_param => {
+                        let origins = this.iteration_origins(iter);
+                        let elem_ty = this.iteration_type(iter);
+                        this.bind_pat(input, elem_ty, false, &|k| origins(k));
+                    }
+                    _ => this.bind_pat(input, None, false, &|_| Origin::Param),
+                }
+            }
+            let params = (first..this.b.function.bindings.len()).collect();
+            let body = this.expr(&c.body);
+            this.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
+        })
+    }
+
+    /// The origin of the bindings of a pattern iterating over `iter`, by
+    /// position in a tuple pattern.
+    fn iteration_origins(&self, iter: ExprId) -> Box<dyn Fn(usize) -> Origin> {
+        let f = &self.b.function;
+        let iter = strip_adapters(f, iter);
+        match &f.exprs[iter].kind {
+            ExprKind::Range { .. } => Box::new(move |i| {
+                if i == 0 {
+                    Origin::RangeIndex { range: iter }
+                } else {
+                    Origin::Opaque
+                }
+            }),
+            ExprKind::Method(recv, name, args) if name == "enumerate" && args.is_empty() => {
+                let recv = *recv;
+                Box::new(move |i| {
+                    if i == 0 {
+                        Origin::Enumerate { iterable: recv }
+                    } else {
+                        Origin::Opaque
+                    }
+                })
+            }
+            ExprKind::Method(image, name, args)
+                if args.is_empty()
+                    && matches!(name.as_str(), "enumerate_pixels" | "enumerate_pixels_mut") =>
+            {
+                let image = *image;
+                Box::new(move |i| match i {
+                    0 | 1 => Origin::PixelCoord {
+                        image,
+                        axis: i as u8,
+                    },
+                    _ => Origin::Opaque,
+                })
+            }
+            _ => Box::new(|_| Origin::Opaque),
+        }
+    }
+
+    /// The type of the items of `iter` for a plain (non-tuple) pattern.
+    fn iteration_type(&self, iter: ExprId) -> Option<Ty> {
+        let f = &self.b.function;
+        let iter = strip_adapters(f, iter);
+        match &f.exprs[iter].kind {
+            ExprKind::Range { .. } if f.exprs[iter].ty.is_int() => Some(f.exprs[iter].ty),
+            _ => None,
+        }
+    }
+
+    fn mark_mutated(&mut self, target: ExprId) {
+        let f = &self.b.function;
+        let mut id = target;
+        loop {
+            match &f.exprs[id].kind {
+                ExprKind::Var(b) => {
+                    let b = *b;
+                    self.b.function.bindings[b].mutated = true;
+                    return;
+                }
+                ExprKind::Paren(inner) | ExprKind::Field(inner, _) | ExprKind::Index(inner, _) => {
+                    id = *inner
+                }
+                _ => return,
+            }
+        }
+    }
+}
+
+/// Looks through iterator adapters that keep the item: `.rev()`,
+/// `.step_by(n)`, `.into_iter()`, `.into_par_iter()`, `.skip(n)`, `.take(n)`, parentheses.
+pub fn strip_adapters(f: &crate::model::Function, mut id: ExprId) -> ExprId {
+    loop {
+        match &f.exprs[id].kind {
+            ExprKind::Paren(inner) => id = *inner,
+            ExprKind::Method(recv, name, _)
+                if matches!(
+                    name.as_str(),
+                    "rev"
+                        | "step_by"
+                        | "into_iter"
+                        | "into_par_iter"
+                        | "par_iter"
+                        | "iter"
+                        | "skip"
+                        | "take"
+                        | "par_bridge"
+                        | "with_min_len"
+                        | "with_max_len"
+                ) =>
+            {
+                id = *recv
+            }
+            _ => return id,
+        }
+    }
+}
+
+fn ty_elems(ty: Option<Ty>, n: usize) -> Vec<Option<Ty>> {
+    let _ = ty;
+    vec![None; n]
+}
+
+/// The first of two types that is known.
+fn known_or(a: Option<Ty>, b: Option<Ty>) -> Option<Ty> {
+    a.filter(|t| t.is_known()).or(b)
+}
+
+fn is_swizzle(name: &str) -> bool {
+    !name.is_empty() && name.len() <= 4 && name.chars().all(|c| matches!(c, 'x' | 'y' | 'z' | 'w'))
+}
+
+fn path_name(path: &syn::Path) -> String {
+    let segs: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
+    let n = segs.len();
+    segs[n.saturating_sub(2)..].join("::")
+}
+
+fn arith_type(a: Ty, b: Ty) -> Ty {
+    match (a.is_known(), b.is_known()) {
+        (true, true) => {
+            if a.width >= b.width {
+                a
+            } else {
+                b
+            }
+        }
+        (true, false) => a,
+        (false, true) => b,
+        _ => Ty::UNKNOWN,
+    }
+}
+
+/// `f32::from(x)`, `f64::from(x)`: conversions.
+fn conversion_target(name: &str) -> Option<Ty> {
+    match name {
+        "f32::from" | "f64::from" => Some(Ty::FLOAT),
+        _ => None,
+    }
+}
+
+fn call_type(name: &str, nargs: usize) -> Ty {
+    let last = name.rsplit("::").next().unwrap_or(name);
+    let head = name.split("::").next().unwrap_or(name);
+    let width = nargs.clamp(1, 4) as u8;
+    match last {
+        "new" | "splat" => {
+            let t = type_named(head);
+            if t.width > 1 {
+                t
+            } else {
+                Ty::UNKNOWN
+            }
+        }
+        "vec2" | "vec3" | "vec4" | "dvec2" | "dvec3" => Ty {
+            scalar: Scalar::Float,
+            width: last.as_bytes()[last.len() - 1] - b'0',
+        },
+        "uvec2" | "uvec3" | "uvec4" => Ty {
+            scalar: Scalar::Int { signed: false },
+            width: last.as_bytes()[last.len() - 1] - b'0',
+        },
+        "ivec2" | "ivec3" | "ivec4" => Ty {
+            scalar: Scalar::Int { signed: true },
+            width: last.as_bytes()[last.len() - 1] - b'0',
+        },
+        _ => {
+            let _ = width;
+            Ty::UNKNOWN
+        }
+    }
+}
+
+fn method_type(
+    name: &str,
+    recv: Ty,
+    turbofish: Option<&syn::AngleBracketedGenericArguments>,
+) -> Ty {
+    match name {
+        "floor" | "ceil" | "round" | "trunc" | "fract" | "abs" | "sqrt" | "min" | "max"
+        | "clamp" | "rem_euclid" | "div_euclid" | "powi" | "powf" | "sin" | "cos" | "signum"
+        | "saturating_sub" | "saturating_add" | "wrapping_sub" | "wrapping_add" | "clone"
+        | "to_owned" => recv,
+        "width" | "height" | "len" | "count" => Ty::int(false),
+        "as_vec2" | "as_dvec2" => Ty {
+            scalar: Scalar::Float,
+            width: 2,
+        },
+        "as_vec3" | "as_dvec3" => Ty {
+            scalar: Scalar::Float,
+            width: 3,
+        },
+        "as_vec4" => Ty {
+            scalar: Scalar::Float,
+            width: 4,
+        },
+        "as_uvec2" => Ty {
+            scalar: Scalar::Int { signed: false },
+            width: 2,
+        },
+        "as_uvec3" => Ty {
+            scalar: Scalar::Int { signed: false },
+            width: 3,
+        },
+        "as_ivec2" => Ty {
+            scalar: Scalar::Int { signed: true },
+            width: 2,
+        },
+        "as_ivec3" => Ty {
+            scalar: Scalar::Int { signed: true },
+            width: 3,
+        },
+        "gen" | "random" | "r#gen" => match turbofish.and_then(|t| t.args.first()) {
+            Some(syn::GenericArgument::Type(t)) => type_of(t),
+            _ => Ty::UNKNOWN,
+        },
+        _ => Ty::UNKNOWN,
     }
 }

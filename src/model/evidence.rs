@@ -1,1 +1,1026 @@
-//! Evidence helpers shared by rules.
+//! Evidence shared by the rules: is this value an integer pixel index, is
+//! that one its extent, what does a product of factors consist of, and is
+//! there an unknown term that could already carry the half-pixel offset.
+//!
+//! Every answer comes with the spans and words a diagnostic shows as its
+//! evidence. When the evidence is missing the answer is `None`: rules stay
+//! silent.
+
+use super::{BinOp, Binding, BindingId, Builtin, ExprId, ExprKind, Function, Origin};
+use crate::diagnostic::Label;
+use crate::source::{SourceFile, Span};
+
+/// The axis a value belongs to, when its name or component says so.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    X,
+    Y,
+    Any,
+}
+
+impl Axis {
+    pub fn compatible(self, other: Axis) -> bool {
+        self == Axis::Any || other == Axis::Any || self == other
+    }
+}
+
+/// Evidence that an expression is an integer pixel index.
+#[derive(Clone, Debug)]
+pub struct Index {
+    /// The expression that is the index (after looking through lets).
+    pub expr: ExprId,
+    pub axis: Axis,
+    /// The extent the index runs over, when the source says (a loop bound).
+    pub extent: Option<ExprId>,
+    /// Why we believe it is a pixel index.
+    pub evidence: Label,
+    /// Vector indices (`gid.xy`, `Vec2::new(x as f32, y as f32)`) have a width > 1.
+    pub width: u8,
+}
+
+/// Evidence that an expression is a pixel extent (a width, height, size).
+#[derive(Clone, Debug)]
+pub struct Extent {
+    pub expr: ExprId,
+    pub axis: Axis,
+    /// The normalized text, used to compare extents.
+    pub key: String,
+}
+
+/// One function, with the source text its spans point into.
+#[derive(Clone, Copy)]
+pub struct Analysis<'a> {
+    pub f: &'a Function,
+    pub src: &'a SourceFile,
+}
+
+const MAX_DEPTH: usize = 8;
+
+impl<'a> Analysis<'a> {
+    pub fn new(f: &'a Function, src: &'a SourceFile) -> Self {
+        Analysis { f, src }
+    }
+
+    pub fn text(&self, id: ExprId) -> &'a str {
+        self.src.slice(self.f.exprs[id].span)
+    }
+
+    pub fn span(&self, id: ExprId) -> Span {
+        self.f.exprs[id].span
+    }
+
+    pub fn kind(&self, id: ExprId) -> &'a ExprKind {
+        &self.f.exprs[id].kind
+    }
+
+    pub fn binding(&self, id: BindingId) -> &'a Binding {
+        &self.f.bindings[id]
+    }
+
+    /// Looks through parentheses.
+    pub fn unparen(&self, mut id: ExprId) -> ExprId {
+        while let ExprKind::Paren(inner) = self.kind(id) {
+            id = *inner;
+        }
+        id
+    }
+
+    /// Looks through parentheses and numeric conversions.
+    pub fn strip(&self, mut id: ExprId) -> ExprId {
+        loop {
+            match self.kind(id) {
+                ExprKind::Paren(inner) | ExprKind::Cast(inner) => id = *inner,
+                _ => return id,
+            }
+        }
+    }
+
+    /// The value a `let` binding was initialized with, when it is never
+    /// reassigned.
+    pub fn let_init(&self, b: BindingId) -> Option<ExprId> {
+        let binding = self.binding(b);
+        match binding.origin {
+            Origin::Let { init: Some(init) } if !binding.mutated => Some(init),
+            _ => None,
+        }
+    }
+
+    /// Looks through parentheses, conversions and immutable `let`s.
+    pub fn resolve(&self, id: ExprId) -> ExprId {
+        let mut id = self.strip(id);
+        for _ in 0..MAX_DEPTH {
+            match self.kind(id) {
+                ExprKind::Var(b) => match self.let_init(*b) {
+                    Some(init) => id = self.strip(init),
+                    None => return id,
+                },
+                _ => return id,
+            }
+        }
+        id
+    }
+
+    pub fn literal(&self, id: ExprId) -> Option<f64> {
+        match self.kind(self.unparen(id)) {
+            ExprKind::Lit { value, .. } => Some(*value),
+            ExprKind::Neg(inner) => self.literal(*inner).map(|v| -v),
+            ExprKind::Cast(inner) => self.literal(*inner),
+            ExprKind::Call(name, args) if is_splat(name) && args.len() == 1 => {
+                self.literal(args[0])
+            }
+            _ => None,
+        }
+    }
+
+    pub fn is_literal(&self, id: ExprId, value: f64) -> bool {
+        self.literal(id) == Some(value)
+    }
+
+    // ------------------------------------------------------------ indices
+
+    /// Is `id` (through parentheses, int→float conversions and lets) a bare
+    /// integer pixel index?
+    pub fn index(&self, id: ExprId) -> Option<Index> {
+        self.index_at(id, 0)
+    }
+
+    fn index_at(&self, id: ExprId, depth: usize) -> Option<Index> {
+        if depth > MAX_DEPTH {
+            return None;
+        }
+        let e = &self.f.exprs[id];
+        match &e.kind {
+            ExprKind::Paren(inner) => self.index_at(*inner, depth + 1),
+            ExprKind::Cast(inner) => {
+                // Only integer → float conversions keep an index an index.
+                let from = self.f.exprs[*inner].ty;
+                if from.is_float() {
+                    return None;
+                }
+                self.index_at(*inner, depth + 1)
+            }
+            ExprKind::Var(b) => self.binding_index(*b, id, depth),
+            ExprKind::Field(base, comp) => {
+                let axis = component_axis(comp)?;
+                let base_index = self.index_at(*base, depth + 1)?;
+                if base_index.width < 2 {
+                    return None;
+                }
+                let extent = base_index
+                    .extent
+                    .and_then(|ext| self.component_of(ext, comp));
+                Some(Index {
+                    expr: id,
+                    axis,
+                    extent,
+                    evidence: base_index.evidence,
+                    width: comp.len() as u8,
+                })
+            }
+            ExprKind::Call(name, args)
+                if is_vector_constructor(name) && (2..=3).contains(&args.len()) =>
+            {
+                let x = self.index_at(args[0], depth + 1)?;
+                let y = self.index_at(args[1], depth + 1)?;
+                if !x.axis.compatible(Axis::X)
+                    || !y.axis.compatible(Axis::Y)
+                    || x.width != 1
+                    || y.width != 1
+                {
+                    return None;
+                }
+                Some(Index {
+                    expr: id,
+                    axis: Axis::Any,
+                    extent: None,
+                    evidence: x.evidence,
+                    width: 2,
+                })
+            }
+            _ => None,
+        }
+    }
+
+    fn binding_index(&self, b: BindingId, use_site: ExprId, depth: usize) -> Option<Index> {
+        let binding = self.binding(b);
+        let name = &binding.name;
+        match &binding.origin {
+            Origin::RangeIndex { range } => {
+                if binding.mutated {
+                    return None;
+                }
+                let ExprKind::Range {
+                    start,
+                    end: Some(end),
+                    inclusive,
+                } = self.kind(*range)
+                else {
+                    return None;
+                };
+                if let Some(start) = start {
+                    // `(-r..=r)` and `(a..b)` with a non-literal start are
+                    // offsets or sub-ranges, not pixel indices of the extent.
+                    if self.literal(*start).is_none_or(|v| v < 0.0) {
+                        return None;
+                    }
+                }
+                let extent = if *inclusive {
+                    // `0..=w - 1` covers the pixels; `0..=w` the w + 1 edges.
+                    match self.kind(self.unparen(*end)) {
+                        ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => *e,
+                        _ => return None,
+                    }
+                } else {
+                    *end
+                };
+                Some(Index {
+                    expr: use_site,
+                    axis: name_axis(name),
+                    extent: Some(extent),
+                    evidence: Label {
+                        span: self.span(*range),
+                        message: format!("`{name}` iterates over `{}` here", self.text(*range)),
+                    },
+                    width: 1,
+                })
+            }
+            Origin::Enumerate { iterable } => {
+                if binding.mutated {
+                    return None;
+                }
+                Some(Index {
+                    expr: use_site,
+                    axis: name_axis(name),
+                    extent: None,
+                    evidence: Label {
+                        span: binding.span,
+                        message: format!(
+                            "`{name}` counts the items of `{}` here",
+                            self.text(*iterable)
+                        ),
+                    },
+                    width: 1,
+                })
+            }
+            Origin::PixelCoord { image, axis } => {
+                if binding.mutated {
+                    return None;
+                }
+                Some(Index {
+                    expr: use_site,
+                    axis: if *axis == 0 { Axis::X } else { Axis::Y },
+                    extent: None,
+                    evidence: Label {
+                        span: binding.span,
+                        message: format!(
+                            "`{name}` is the pixel {} coordinate from `{}.enumerate_pixels()`",
+                            if *axis == 0 { "x" } else { "y" },
+                            self.text(*image)
+                        ),
+                    },
+                    width: 1,
+                })
+            }
+            Origin::Builtin(Builtin::InvocationId) => Some(Index {
+                expr: use_site,
+                axis: Axis::Any,
+                extent: None,
+                evidence: Label {
+                    span: binding.span,
+                    message: format!("`{name}` is the invocation id, an integer index"),
+                },
+                width: binding.ty.width.max(2),
+            }),
+            Origin::Param => {
+                if binding.mutated || !binding.ty.is_int() {
+                    return None;
+                }
+                let pixelish = if binding.ty.width > 1 {
+                    is_pixel_vector_name(name)
+                } else {
+                    is_pixel_index_name(name)
+                };
+                if !pixelish {
+                    return None;
+                }
+                Some(Index {
+                    expr: use_site,
+                    axis: name_axis(name),
+                    extent: None,
+                    evidence: Label {
+                        span: binding.span,
+                        message: format!("`{name}` is an integer pixel coordinate parameter"),
+                    },
+                    width: binding.ty.width.max(1),
+                })
+            }
+            Origin::Let { init: Some(init) } if !binding.mutated => {
+                // `let x = i % width;` — a column from a linear index.
+                let init_r = self.unparen(*init);
+                if let ExprKind::Binary(BinOp::Rem, _, m) = self.kind(init_r) {
+                    if self.f.exprs[init_r].ty.is_int() {
+                        if let Some(ext) = self.extent(*m) {
+                            return Some(Index {
+                                expr: use_site,
+                                axis: Axis::X,
+                                extent: Some(ext.expr),
+                                evidence: Label {
+                                    span: self.span(init_r),
+                                    message: format!(
+                                        "`{name}` is a column of a row-major index here"
+                                    ),
+                                },
+                                width: 1,
+                            });
+                        }
+                    }
+                }
+                let mut index = self.index_at(*init, depth + 1)?;
+                index.expr = use_site;
+                if index.axis == Axis::Any {
+                    index.axis = name_axis(name);
+                }
+                Some(index)
+            }
+            _ => None,
+        }
+    }
+
+    /// The `comp` component of an extent vector (`dims` → `dims.x`).
+    fn component_of(&self, ext: ExprId, comp: &str) -> Option<ExprId> {
+        let _ = comp;
+        let _ = ext;
+        None
+    }
+
+    // ------------------------------------------------------------ extents
+
+    /// Is `id` a pixel extent: a width, height, size or dimensions?
+    pub fn extent(&self, id: ExprId) -> Option<Extent> {
+        self.extent_at(id, 0)
+    }
+
+    fn extent_at(&self, id: ExprId, depth: usize) -> Option<Extent> {
+        if depth > MAX_DEPTH {
+            return None;
+        }
+        let stripped = self.strip(id);
+        let key = self.key(stripped);
+        let make = |axis| {
+            Some(Extent {
+                expr: stripped,
+                axis,
+                key: key.clone(),
+            })
+        };
+        match self.kind(stripped) {
+            ExprKind::Var(b) => {
+                let binding = self.binding(b.to_owned());
+                if let Some(axis) = extent_name_axis(&binding.name) {
+                    return make(axis);
+                }
+                let init = self.let_init(*b)?;
+                let inner = self.extent_at(init, depth + 1)?;
+                make(inner.axis)
+            }
+            ExprKind::Name(n) => make(extent_name_axis(last_segment(n))?),
+            ExprKind::Field(base, member) => {
+                if let Some(axis) = extent_name_axis(member) {
+                    return make(axis);
+                }
+                // `size.x`, `dims.0`, `textureDimensions(t).y`
+                let axis = component_axis(member)?;
+                self.extent_at(*base, depth + 1)?;
+                make(axis)
+            }
+            ExprKind::Method(_, name, args) if args.is_empty() => make(extent_name_axis(name)?),
+            ExprKind::Call(name, _) if name == "textureDimensions" => make(Axis::Any),
+            ExprKind::Call(name, args) if is_vector_constructor(name) && args.len() >= 2 => {
+                let x = self.extent_at(args[0], depth + 1)?;
+                let y = self.extent_at(args[1], depth + 1)?;
+                (x.axis.compatible(Axis::X) && y.axis.compatible(Axis::Y)).then_some(())?;
+                make(Axis::Any)
+            }
+            ExprKind::Index(base, i) => {
+                let axis = match self.literal(*i)? {
+                    0.0 => Axis::X,
+                    1.0 => Axis::Y,
+                    _ => return None,
+                };
+                self.extent_at(*base, depth + 1)?;
+                make(axis)
+            }
+            _ => None,
+        }
+    }
+
+    /// The text of an expression with whitespace, parentheses and
+    /// conversions removed: `(width as f32)` and `width` share a key.
+    pub fn key(&self, id: ExprId) -> String {
+        let id = self.strip(id);
+        let text = self.text(id);
+        let mut key: String = text.chars().filter(|c| !c.is_whitespace()).collect();
+        if let ExprKind::Var(b) = self.kind(id) {
+            key = self.binding(*b).name.clone();
+        }
+        key
+    }
+
+    /// Does `den` divide `index` by the extent `index` runs over?
+    pub fn extent_matches(&self, index: &Index, den: &Extent) -> bool {
+        if !index.axis.compatible(den.axis) {
+            return false;
+        }
+        match index.extent {
+            Some(bound) => {
+                let bound_key = self.key(bound);
+                if bound_key == den.key {
+                    return true;
+                }
+                // `for x in 0..self.width` divided by `width`: both extents.
+                match self.extent(bound) {
+                    Some(b) => b.axis.compatible(den.axis) && same_last_word(&b.key, &den.key),
+                    None => false,
+                }
+            }
+            None => true,
+        }
+    }
+
+    // ------------------------------------------------------------ products
+
+    /// The outermost expression of the product/quotient chain containing `id`.
+    pub fn product_root(&self, mut id: ExprId) -> ExprId {
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Paren(_) => id = p,
+                ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) if self.same_shape_float(p) => id = p,
+                _ => break,
+            }
+        }
+        id
+    }
+
+    fn same_shape_float(&self, id: ExprId) -> bool {
+        !self.f.exprs[id].ty.is_int()
+    }
+
+    /// Flattens a product/quotient into numerator and denominator factors,
+    /// looking through parentheses and immutable `let`s that hold products
+    /// (`let inv_w = 1.0 / w;`). Each factor's sign of exponent is kept.
+    pub fn factors(&self, id: ExprId) -> Factors {
+        let mut out = Factors::default();
+        self.collect_factors(id, false, 0, &mut out);
+        out
+    }
+
+    fn collect_factors(&self, id: ExprId, inverted: bool, depth: usize, out: &mut Factors) {
+        let inner = self.unparen(id);
+        match self.kind(inner) {
+            ExprKind::Binary(BinOp::Mul, l, r)
+                if depth < MAX_DEPTH && !self.f.exprs[inner].ty.is_int() =>
+            {
+                self.collect_factors(*l, inverted, depth + 1, out);
+                self.collect_factors(*r, inverted, depth + 1, out);
+            }
+            ExprKind::Binary(BinOp::Div, l, r)
+                if depth < MAX_DEPTH && !self.f.exprs[inner].ty.is_int() =>
+            {
+                self.collect_factors(*l, inverted, depth + 1, out);
+                self.collect_factors(*r, !inverted, depth + 1, out);
+            }
+            ExprKind::Var(b) if depth < MAX_DEPTH => match self.let_init(*b) {
+                Some(init) if self.is_product(init) => {
+                    out.through_lets = true;
+                    self.collect_factors(init, inverted, depth + 1, out)
+                }
+                _ => out.push(id, inverted),
+            },
+            _ => out.push(id, inverted),
+        }
+    }
+
+    fn is_product(&self, id: ExprId) -> bool {
+        let id = self.unparen(id);
+        matches!(self.kind(id), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))
+            && !self.f.exprs[id].ty.is_int()
+    }
+
+    // ------------------------------------------------------------ context
+
+    /// Walks up from `root` through what keeps a normalized coordinate a
+    /// normalized coordinate: parentheses, negation, and `+`, `-`, `*`, `/`
+    /// with literals. Returns the first enclosing `+`/`-` whose other operand
+    /// is not a literal (a term that may already carry the half), following
+    /// the uses of a `let` that holds the value.
+    pub fn unknown_additive_term(&self, root: ExprId) -> Option<ExprId> {
+        self.unknown_term_at(root, 0)
+    }
+
+    fn unknown_term_at(&self, mut id: ExprId, depth: usize) -> Option<ExprId> {
+        loop {
+            let Some(p) = self.f.parent(id) else {
+                return None;
+            };
+            match self.kind(p) {
+                ExprKind::Paren(_) | ExprKind::Neg(_) | ExprKind::Cast(_) => id = p,
+                ExprKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r) => {
+                    let other = if *l == id { *r } else { *l };
+                    if self.literal(other).is_none()
+                        && !(*op == BinOp::Sub && *r == other && self.is_subtracted_half(other))
+                    {
+                        return Some(other);
+                    }
+                    id = p;
+                }
+                ExprKind::Binary(BinOp::Mul | BinOp::Div, _, _) => id = p,
+                ExprKind::Method(recv, name, _)
+                    if *recv == id
+                        && matches!(name.as_str(), "floor" | "clamp" | "min" | "max") =>
+                {
+                    id = p
+                }
+                _ => {
+                    // Bound to a `let`: look at how the binding is used.
+                    if depth < 2 {
+                        if let Some(b) = self.let_bound_to(id) {
+                            for u in self.f.uses(b) {
+                                if let Some(t) = self.unknown_term_at(u, depth + 1) {
+                                    return Some(t);
+                                }
+                            }
+                        }
+                    }
+                    return None;
+                }
+            }
+        }
+    }
+
+    fn is_subtracted_half(&self, _id: ExprId) -> bool {
+        false
+    }
+
+    /// The binding whose `let` initializer is exactly `id`.
+    pub fn let_bound_to(&self, id: ExprId) -> Option<BindingId> {
+        self.f.bindings.iter().position(|b| {
+            matches!(b.origin, Origin::Let { init: Some(init) } if init == id) && !b.mutated
+        })
+    }
+
+    /// The chain of literal operations applied to `root` on the way up, for
+    /// quantifying the error: `2.0 * (x / w) - 1.0` → [Mul 2, Sub 1].
+    pub fn literal_chain(&self, root: ExprId) -> Vec<(BinOp, f64, bool)> {
+        let mut chain = Vec::new();
+        let mut id = root;
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Paren(_) => {}
+                ExprKind::Neg(_) => chain.push((BinOp::Mul, -1.0, false)),
+                ExprKind::Binary(
+                    op @ (BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div),
+                    l,
+                    r,
+                ) => {
+                    let (other, value_on_left) = if *l == id { (*r, false) } else { (*l, true) };
+                    match self.literal(other) {
+                        Some(v) => chain.push((*op, v, value_on_left)),
+                        None => break,
+                    }
+                }
+                _ => break,
+            }
+            id = p;
+        }
+        chain
+    }
+}
+
+/// The factors of a product, each with whether it divides.
+#[derive(Clone, Debug, Default)]
+pub struct Factors {
+    pub num: Vec<ExprId>,
+    pub den: Vec<ExprId>,
+    /// Some factor came from a `let` (the fix must not edit through it).
+    pub through_lets: bool,
+}
+
+impl Factors {
+    fn push(&mut self, id: ExprId, inverted: bool) {
+        if inverted {
+            self.den.push(id)
+        } else {
+            self.num.push(id)
+        }
+    }
+}
+
+pub fn apply_chain(mut v: f64, chain: &[(BinOp, f64, bool)]) -> f64 {
+    for &(op, c, c_on_left) in chain {
+        v = match (op, c_on_left) {
+            (BinOp::Add, _) => v + c,
+            (BinOp::Sub, false) => v - c,
+            (BinOp::Sub, true) => c - v,
+            (BinOp::Mul, _) => v * c,
+            (BinOp::Div, false) => v / c,
+            (BinOp::Div, true) => c / v,
+            _ => v,
+        };
+    }
+    v
+}
+
+fn last_segment(name: &str) -> &str {
+    name.rsplit("::").next().unwrap_or(name)
+}
+
+fn is_splat(name: &str) -> bool {
+    name.ends_with("splat")
+}
+
+pub fn is_vector_constructor(name: &str) -> bool {
+    let last = last_segment(name);
+    matches!(
+        name,
+        "vec2"
+            | "vec3"
+            | "vec4"
+            | "dvec2"
+            | "dvec3"
+            | "uvec2"
+            | "ivec2"
+            | "Vec2::new"
+            | "Vec3::new"
+            | "DVec2::new"
+            | "DVec3::new"
+            | "UVec2::new"
+            | "IVec2::new"
+    ) || (last == "new" && (name.starts_with("Vec") || name.starts_with("DVec")))
+}
+
+/// `x`/`0` → X, `y`/`1` → Y, `xy` → Any.
+pub fn component_axis(comp: &str) -> Option<Axis> {
+    match comp {
+        "x" | "0" | "r" => Some(Axis::X),
+        "y" | "1" | "g" => Some(Axis::Y),
+        "xy" => Some(Axis::Any),
+        _ => None,
+    }
+}
+
+/// Splits `image_width`, `imageWidth`, `IMAGE_WIDTH` into lowercase words.
+pub fn words(name: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut prev_lower = false;
+    for c in name.trim_start_matches("r#").chars() {
+        if c == '_' || !c.is_alphanumeric() {
+            if !cur.is_empty() {
+                out.push(std::mem::take(&mut cur));
+            }
+            prev_lower = false;
+            continue;
+        }
+        if c.is_uppercase() && prev_lower && !cur.is_empty() {
+            out.push(std::mem::take(&mut cur));
+        }
+        prev_lower = c.is_lowercase() || c.is_ascii_digit();
+        cur.extend(c.to_lowercase());
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
+/// Words that say "this is a pixel extent", and the axis they name.
+fn extent_word_axis(word: &str) -> Option<Axis> {
+    match word {
+        "width" | "w" | "nx" | "cols" | "columns" | "xres" => Some(Axis::X),
+        "height" | "h" | "ny" | "rows" | "yres" => Some(Axis::Y),
+        "size" | "dims" | "dimensions" | "dim" | "resolution" | "res" | "extent" => Some(Axis::Any),
+        _ => None,
+    }
+}
+
+/// Prefix words that make a width or size something other than the extent
+/// of a pixel grid being indexed (a tile's width, a glyph's size, a brush).
+const NOT_GRID: &[&str] = &[
+    "tile",
+    "cell",
+    "block",
+    "chunk",
+    "char",
+    "glyph",
+    "font",
+    "line",
+    "stroke",
+    "border",
+    "brush",
+    "kernel",
+    "cursor",
+    "icon",
+    "button",
+    "item",
+    "step",
+    "stride",
+    "pixel",
+    "texel",
+    "sample",
+    "samples",
+    "batch",
+    "group",
+    "workgroup",
+    "wg",
+    "buffer",
+    "bytes",
+    "byte",
+    "row",
+    "col",
+    "column",
+    "page",
+    "word",
+    "bit",
+    "bits",
+    "vec",
+    "vector",
+    "half",
+    "max",
+    "min",
+    "sprite",
+    "box",
+    "rect",
+    "radius",
+    "filter",
+    "blur",
+    "window",
+    "patch",
+    "quad",
+    "bin",
+    "bucket",
+    "key",
+    "hash",
+    "table",
+    "list",
+    "array",
+    "slice",
+    "len",
+    "num",
+    "count",
+    "total",
+    "padding",
+    "pad",
+    "margin",
+    "gap",
+    "spacing",
+    "offset",
+    "thickness",
+    "point",
+    "dot",
+    "marker",
+    "arrow",
+    "tab",
+    "scroll",
+    "bar",
+    "handle",
+    "knob",
+    "wave",
+    "shadow",
+    "outline",
+    "mesh",
+    "atlas",
+    "inner",
+    "outer",
+    "world",
+    "unit",
+    "block",
+    "cluster",
+    "probe",
+    "light",
+    "shape",
+    "node",
+    "region",
+    "mip",
+];
+
+/// The axis of a name that says it is a pixel extent: `width`, `w`,
+/// `image_width`, `screen_size`, `dims`, `nx`; `None` otherwise.
+pub fn extent_name_axis(name: &str) -> Option<Axis> {
+    let ws = words(name);
+    let last = ws.last()?;
+    let axis = extent_word_axis(last)?;
+    if ws[..ws.len() - 1]
+        .iter()
+        .any(|w| NOT_GRID.contains(&w.as_str()))
+    {
+        return None;
+    }
+    // A lone `w`/`h` is an extent; `new_w`, `scaled_h` too; but `xw`-style
+    // fragments are not words.
+    Some(axis)
+}
+
+/// The axis a variable's name suggests (`x`, `px`, `col` → X).
+pub fn name_axis(name: &str) -> Axis {
+    let ws = words(name);
+    match ws.last().map(|s| s.as_str()) {
+        Some(
+            "x" | "px" | "ix" | "i" | "col" | "column" | "u" | "tx" | "sx" | "dx" | "cx" | "gx",
+        ) => Axis::X,
+        Some("y" | "py" | "iy" | "j" | "row" | "v" | "ty" | "sy" | "dy" | "cy" | "gy") => Axis::Y,
+        _ => Axis::Any,
+    }
+}
+
+/// Integer parameter names that are pixel coordinates.
+pub fn is_pixel_index_name(name: &str) -> bool {
+    let ws = words(name);
+    let Some(last) = ws.last() else { return false };
+    matches!(
+        last.as_str(),
+        "x" | "y"
+            | "px"
+            | "py"
+            | "ix"
+            | "iy"
+            | "col"
+            | "row"
+            | "column"
+            | "i"
+            | "j"
+            | "tx"
+            | "ty"
+            | "xi"
+            | "yi"
+    ) && !ws.iter().any(|w| {
+        NOT_GRID.contains(&w.as_str())
+            && w != "pixel"
+            && w != "texel"
+            && w != "col"
+            && w != "row"
+            && w != "column"
+    })
+}
+
+/// Integer vector parameter names that are pixel coordinates.
+pub fn is_pixel_vector_name(name: &str) -> bool {
+    let ws = words(name);
+    ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "pixel"
+                | "texel"
+                | "coord"
+                | "coords"
+                | "pos"
+                | "position"
+                | "xy"
+                | "p"
+                | "id"
+                | "gid"
+                | "idx"
+                | "index"
+        )
+    })
+}
+
+fn same_last_word(a: &str, b: &str) -> bool {
+    let wa = words(a.rsplit(['.', ':']).next().unwrap_or(a));
+    let wb = words(b.rsplit(['.', ':']).next().unwrap_or(b));
+    match (wa.last(), wb.last()) {
+        (Some(x), Some(y)) => x == y || extent_word_axis(x) == extent_word_axis(y),
+        _ => false,
+    }
+}
+
+/// A pixel index normalized by its extent: the product `root` has `index`
+/// among its numerator factors and `extent` (or `extent - 1`) among its
+/// denominator factors.
+#[derive(Clone, Debug)]
+pub struct Mapping {
+    pub root: ExprId,
+    /// The numerator factor that holds the index (`x as f32`, `(x + rand())`).
+    pub index_factor: ExprId,
+    pub index: Index,
+    /// The denominator factor (`w as f32`, `(w - 1) as f32`).
+    pub extent_factor: ExprId,
+    pub extent: Extent,
+    /// The `E - 1` inside the denominator factor, for corner-aligned mappings.
+    pub minus_one: Option<ExprId>,
+    /// Numerator factors that are other extents: a resampling between grids.
+    pub other_extents: Vec<ExprId>,
+    pub through_lets: bool,
+}
+
+impl<'a> Analysis<'a> {
+    /// Finds a normalization of a pixel index in the product `root`.
+    /// `index_factor` decides which numerator factors count as the index.
+    pub fn mapping(
+        &self,
+        root: ExprId,
+        index_factor: &dyn Fn(&Self, ExprId) -> Option<Index>,
+    ) -> Option<Mapping> {
+        let factors = self.factors(root);
+        let mut found = None;
+        for &n in &factors.num {
+            if let Some(index) = index_factor(self, n) {
+                if found.is_some() {
+                    return None;
+                }
+                found = Some((n, index));
+            }
+        }
+        let (index_factor, index) = found?;
+        let mut matched = None;
+        for &d in &factors.den {
+            let (inner, minus_one) = self.split_minus_one(d);
+            if let Some(extent) = self.extent(inner) {
+                if self.extent_matches(&index, &extent) && self.grid_plausible(&index, &extent) {
+                    matched = Some((d, extent, minus_one));
+                    break;
+                }
+            }
+        }
+        let (extent_factor, extent, minus_one) = matched?;
+        let other_extents = factors
+            .num
+            .iter()
+            .copied()
+            .filter(|&n| n != index_factor && self.extent(n).is_some())
+            .collect();
+        Some(Mapping {
+            root,
+            index_factor,
+            index,
+            extent_factor,
+            extent,
+            minus_one,
+            other_extents,
+            through_lets: factors.through_lets,
+        })
+    }
+
+    /// `(w - 1) as f32` → (`w`, Some(`w - 1`)); `w as f32` → (`w`, None).
+    pub fn split_minus_one(&self, d: ExprId) -> (ExprId, Option<ExprId>) {
+        let inner = self.strip(d);
+        match self.kind(inner) {
+            ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => (*e, Some(inner)),
+            _ => (d, None),
+        }
+    }
+
+    /// Generic extents (`size`, `dims`) need an index that is plainly a pixel
+    /// coordinate, so that `i / size` over a lookup table stays silent.
+    fn grid_plausible(&self, index: &Index, extent: &Extent) -> bool {
+        if extent.axis != Axis::Any || index.width > 1 || index.axis != Axis::Any {
+            return true;
+        }
+        let text = self.text(self.strip(index.expr));
+        is_pixel_index_name(text)
+            && !matches!(words(text).last().map(|s| s.as_str()), Some("i" | "j"))
+    }
+
+    /// True when the function also normalizes `index + 1` by the same
+    /// extent: the pair `i / n`, `(i + 1) / n` maps cell edges, not centers.
+    pub fn is_edge_pair(&self, m: &Mapping) -> bool {
+        let Some(b) = self.index_binding(m.index.expr) else {
+            return false;
+        };
+        self.f.ids().any(|id| {
+            let ExprKind::Binary(BinOp::Add, l, r) = self.kind(id) else {
+                return false;
+            };
+            let (l, r) = (self.strip(*l), *r);
+            if self.kind(l) != &ExprKind::Var(b) || !self.is_literal(r, 1.0) {
+                return false;
+            }
+            // the `i + 1` is itself divided by an extent with the same key
+            let root = self.product_root(self.through_conversions(id));
+            let factors = self.factors(root);
+            factors.den.iter().any(|&d| {
+                self.extent(self.split_minus_one(d).0)
+                    .is_some_and(|e| e.key == m.extent.key)
+            })
+        })
+    }
+
+    /// Walks up from `id` through parentheses and conversions.
+    pub fn through_conversions(&self, mut id: ExprId) -> ExprId {
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Paren(_) | ExprKind::Cast(_) => id = p,
+                _ => break,
+            }
+        }
+        id
+    }
+
+    /// The binding an index expression reads, looking through conversions.
+    pub fn index_binding(&self, id: ExprId) -> Option<BindingId> {
+        match self.kind(self.strip(id)) {
+            ExprKind::Var(b) => Some(*b),
+            ExprKind::Field(base, _) => self.index_binding(*base),
+            _ => None,
+        }
+    }
+}

@@ -7,6 +7,8 @@ use crate::diagnostic::{Diagnostic, Level};
 use crate::model::{Function, Model};
 use crate::source::{Language, SourceFile};
 
+mod missing_half_offset;
+
 /// What a rule's check sees of one file.
 pub struct Context<'a> {
     pub source: &'a SourceFile,
@@ -70,7 +72,7 @@ pub const UNUSED_SUPPRESSION: &str = "unused-suppression";
 
 /// Every rule, in catalogue order.
 pub fn all() -> &'static [Rule] {
-    &[]
+    &[missing_half_offset::RULE]
 }
 
 pub fn find(id: &str) -> Option<&'static Rule> {

@@ -1,0 +1,136 @@
+use super::{Context, FixAvailability, Rule};
+use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Level};
+use crate::model::evidence::{apply_chain, Analysis, Mapping};
+use crate::model::{BinOp, ExprKind};
+use crate::source::Span;
+use std::collections::HashSet;
+
+pub const RULE: Rule = Rule {
+    id: "missing-half-offset",
+    level: Level::Warning,
+    fix: FixAvailability::Sometimes,
+    docs: include_str!("../../rules/missing-half-offset/README.md"),
+    check,
+};
+
+fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
+    for f in ctx.functions() {
+        let a = Analysis::new(f, ctx.source);
+        let mut roots = HashSet::new();
+        for id in f.ids() {
+            if !matches!(a.kind(id), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))
+                || f.exprs[id].ty.is_int()
+            {
+                continue;
+            }
+            let root = a.product_root(id);
+            if !roots.insert(root) {
+                continue;
+            }
+            let Some(m) = a.mapping(root, &|a, n| a.index(n)) else {
+                continue;
+            };
+            if m.minus_one.is_some()
+                || a.is_edge_pair(&m)
+                || a.unknown_additive_term(root).is_some()
+            {
+                continue;
+            }
+            out.push(diagnostic(&a, &m));
+        }
+    }
+}
+
+fn diagnostic(a: &Analysis, m: &Mapping) -> Diagnostic {
+    let index_text = a.text(a.strip(m.index.expr));
+    let extent_text = a.text(m.extent.expr);
+    let resample = !m.other_extents.is_empty();
+    let message = if resample {
+        format!(
+            "pixel index `{index_text}` is mapped to another grid without the half-pixel offset"
+        )
+    } else {
+        format!("pixel index `{index_text}` is normalized without the half-pixel offset")
+    };
+    let mut d = Diagnostic::new(RULE.id, RULE.level, message, a.span(m.index_factor))
+        .with_primary_label("this index is a pixel's left edge, not its center")
+        .with_label(m.index.evidence.span, m.index.evidence.message.clone())
+        .with_label(
+            a.span(m.extent_factor),
+            format!("divided by the extent `{extent_text}` here"),
+        );
+    if let Some(note) = quantify(a, m, extent_text) {
+        d = d.with_note(note);
+    } else if resample {
+        d = d.with_note(
+            "half-pixel resampling maps output centers to input centers: `(x + 0.5) * in / out - 0.5`".to_string(),
+        );
+    }
+    let applicability = if resample {
+        Applicability::Unsafe
+    } else {
+        Applicability::Safe
+    };
+    d.with_fix(Fix {
+        message: "add the half-pixel offset".into(),
+        applicability,
+        edits: wrap_plus_half(a.span(m.index_factor)),
+    })
+}
+
+/// `(F + 0.5)` around the factor `F`.
+pub fn wrap_plus_half(span: Span) -> Vec<Edit> {
+    vec![
+        Edit {
+            span: Span::new(span.start, span.start),
+            replacement: "(".into(),
+        },
+        Edit {
+            span: Span::new(span.end, span.end),
+            replacement: " + 0.5)".into(),
+        },
+    ]
+}
+
+/// For a mapping of only the index, the extent and literals, the values at
+/// the first and last pixel for an extent of 1000.
+fn quantify(a: &Analysis, m: &Mapping, extent_text: &str) -> Option<String> {
+    let factors = a.factors(m.root);
+    let mut scale = 1.0;
+    for &n in &factors.num {
+        if n != m.index_factor {
+            scale *= a.literal(n)?;
+        }
+    }
+    for &d in &factors.den {
+        if d != m.extent_factor {
+            scale /= a.literal(d)?;
+        }
+    }
+    let chain = a.literal_chain(m.root);
+    let w = 1000.0;
+    let extent_text = if m.index.width > 1 {
+        "extent"
+    } else {
+        extent_text
+    };
+    let at = |x: f64| apply_chain(x * scale / w, &chain);
+    Some(format!(
+        "for `{extent_text} = 1000`: pixel 0 maps to {:.3} and pixel 999 to {:.3}; pixel centers should map to {}..{}",
+        at(0.0),
+        at(999.0),
+        trim(at(0.5)),
+        trim(at(999.5)),
+    ))
+}
+
+fn trim(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0');
+    let s = s.strip_suffix('.').unwrap_or(s);
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
