@@ -209,28 +209,37 @@ struct ParseState {
 
 /// Parses `text` with syn on a thread with a large stack (deeply nested
 /// expressions must not overflow the caller's stack); the thread's span
-/// source map goes away with the thread.
-fn syn_parses(text: &str) -> bool {
+/// source map goes away with the thread. The error is syn's message with
+/// its 1-based line and column.
+fn syn_parses(text: &str) -> Result<(), String> {
     let owned = text.to_owned();
     std::thread::Builder::new()
         .name("halfpixel-reparse".into())
         .stack_size(256 << 20)
-        .spawn(move || syn::parse_file(&owned).is_ok())
-        .ok()
-        .and_then(|h| h.join().ok())
-        .unwrap_or(false)
+        .spawn(move || {
+            syn::parse_file(&owned).map(drop).map_err(|e| {
+                let lc = e.span().start();
+                format!("{}:{}: {}", lc.line, lc.column + 1, e)
+            })
+        })
+        .map_err(|e| format!("cannot start the re-parse thread: {e}"))?
+        .join()
+        .unwrap_or_else(|_| Err("syn panicked while parsing".into()))
 }
 
-fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>) {
+/// The parse state of `text`, the front end's first problem and syn's
+/// error, each with its line and column.
+fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>, Option<String>) {
     let source = SourceFile::new("<fix>", language, text);
     let lowered = match language {
         Language::Rust => crate::frontend::rust::lower(&source),
         Language::Wgsl => crate::frontend::wgsl::lower(&source),
     };
-    let syn_ok = match language {
+    let syn_result = match language {
         Language::Rust => Some(syn_parses(text)),
         Language::Wgsl => None,
     };
+    let syn_ok = syn_result.as_ref().map(Result::is_ok);
     let first = lowered.problems.first().map(|p| match p.span {
         Some(span) => {
             let lc = source.line_col(span.start.min(text.len()));
@@ -238,6 +247,7 @@ fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>) {
         }
         None => p.message.clone(),
     });
+    let syn_error = syn_result.and_then(Result::err);
     (
         ParseState {
             problems: lowered.problems.len(),
@@ -245,11 +255,12 @@ fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>) {
             syn_ok,
         },
         first,
+        syn_error,
     )
 }
 
 fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<(), String> {
-    let (after, first) = parse_state(language, fixed);
+    let (after, first, syn_error) = parse_state(language, fixed);
     if after.problems > before.problems || (before.analysed && !after.analysed) {
         return Err(format!(
             "the fixed text does not parse: {}",
@@ -257,14 +268,10 @@ fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<
         ));
     }
     if before.syn_ok == Some(true) && after.syn_ok == Some(false) {
-        let msg = syn::parse_file(fixed)
-            .err()
-            .map(|e| {
-                let lc = e.span().start();
-                format!("{}:{}: {}", lc.line, lc.column + 1, e)
-            })
-            .unwrap_or_else(|| "syn rejects it".into());
-        return Err(format!("the fixed text does not parse: {msg}"));
+        return Err(format!(
+            "the fixed text does not parse: {}",
+            syn_error.unwrap_or_else(|| "syn rejects it".into())
+        ));
     }
     Ok(())
 }
@@ -274,7 +281,7 @@ fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<
 /// accepts it whenever it accepts the original. The error names the first
 /// parse problem.
 pub fn verify_reparse(language: Language, original: &str, fixed: &str) -> Result<(), String> {
-    let (before, _) = parse_state(language, original);
+    let (before, _, _) = parse_state(language, original);
     compare_parse(before, language, fixed)
 }
 

@@ -263,6 +263,7 @@ fn a_fix_that_breaks_the_syntax_is_rejected() {
     assert_eq!(broken, "fn main() { let x = ; }\n");
     let err = verify_reparse(Language::Rust, original, &broken).unwrap_err();
     assert!(err.contains("does not parse"), "{err}");
+    assert!(err.contains("1:21"), "names the line and column: {err}");
 
     // A text that already failed to parse is not held against the fix.
     verify_reparse(Language::Rust, &broken, &broken).unwrap();
