@@ -271,7 +271,6 @@ fn a_fix_that_breaks_the_syntax_is_rejected() {
 }
 
 #[test]
-#[ignore = "the Rust front end (frontend::rust::lower) is still a stub that reports no parse problems"]
 fn a_broken_rust_text_has_a_parse_problem() {
     // Through the front end: `lint` must report the parse error of a text
     // syn rejects.
@@ -449,4 +448,105 @@ fn fix_source_keeps_crlf() {
         out.fixed,
         "fn f(x: f32, w: f32) -> f32 {\r\n    let c = x + 0.5;\r\n    c / w\r\n}\r\n"
     );
+}
+
+// ---- end to end, with the real rules ----
+
+const BUGGY: &str = "fn render(width: u32, height: u32) -> Vec<(f32, f32)> {
+    let mut out = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            let u = x as f32 / width as f32;
+            let v = y as f32 / height as f32;
+            out.push((2.0 * u - 1.0, 1.0 - 2.0 * v));
+        }
+    }
+    out
+}
+";
+
+const FIXED: &str = "fn render(width: u32, height: u32) -> Vec<(f32, f32)> {
+    let mut out = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            let u = (x as f32 + 0.5) / width as f32;
+            let v = (y as f32 + 0.5) / height as f32;
+            out.push((2.0 * u - 1.0, 1.0 - 2.0 * v));
+        }
+    }
+    out
+}
+";
+
+#[test]
+fn end_to_end_missing_half_offset_is_fixed_and_idempotent() {
+    let filter = RuleFilter::default();
+    let opts = FixOptions::default();
+    let source = SourceFile::new("render.rs", Language::Rust, BUGGY);
+    let before = halfpixel::lint(&source, &filter);
+    assert!(
+        before
+            .diagnostics
+            .iter()
+            .any(|d| d.rule == "missing-half-offset"),
+        "{:#?}",
+        before.diagnostics
+    );
+
+    let out = fix_source(&source, &filter, &opts);
+    assert!(out.error.is_none(), "{:?}", out.error);
+    assert_eq!(out.fixed, FIXED);
+    assert_eq!(out.applied, 2);
+    assert_eq!(out.passes, 1);
+    assert!(
+        out.report
+            .diagnostics
+            .iter()
+            .all(|d| d.rule != "missing-half-offset"),
+        "{:#?}",
+        out.report.diagnostics
+    );
+
+    let again = fix_source(
+        &SourceFile::new("render.rs", Language::Rust, out.fixed.as_str()),
+        &filter,
+        &opts,
+    );
+    assert!(again.error.is_none(), "{:?}", again.error);
+    assert!(!again.is_changed(), "second run changed:\n{}", again.fixed);
+    assert_eq!(again.applied, 0);
+}
+
+#[test]
+fn end_to_end_crlf_file_stays_crlf() {
+    let crlf = BUGGY.replace('\n', "\r\n");
+    let source = SourceFile::new("render.rs", Language::Rust, crlf.as_str());
+    let out = fix_source(&source, &RuleFilter::default(), &FixOptions::default());
+    assert!(out.error.is_none(), "{:?}", out.error);
+    assert_eq!(out.fixed, FIXED.replace('\n', "\r\n"));
+}
+
+#[test]
+fn end_to_end_write_then_diff() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("render.rs");
+    std::fs::write(&path, BUGGY).unwrap();
+    let source = SourceFile::new(&path, Language::Rust, BUGGY);
+    let out = fix_source(&source, &RuleFilter::default(), &FixOptions::default());
+    let diff = unified_diff(Path::new("render.rs"), &out.original, &out.fixed);
+    assert!(
+        diff.starts_with("--- a/render.rs\n+++ b/render.rs\n"),
+        "{diff}"
+    );
+    assert!(diff.contains("-            let u = x as f32 / width as f32;\n"));
+    assert!(diff.contains("+            let u = (x as f32 + 0.5) / width as f32;\n"));
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        BUGGY,
+        "diff writes nothing"
+    );
+
+    assert!(write_if_changed(&path, &out.fixed).unwrap());
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), FIXED);
+    assert!(!write_if_changed(&path, FIXED).unwrap());
 }
