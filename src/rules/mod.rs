@@ -7,7 +7,15 @@ use crate::diagnostic::{Diagnostic, Level};
 use crate::model::{Function, Model};
 use crate::source::{Language, SourceFile};
 
+mod corner_aligned_extent;
+mod corner_centered_jitter;
+mod double_half_offset;
+mod integer_division_before_cast;
 mod missing_half_offset;
+mod round_to_pixel;
+mod signed_remainder_wrap;
+mod truncating_coordinate_cast;
+mod unclamped_texel_index;
 
 /// What a rule's check sees of one file.
 pub struct Context<'a> {
@@ -72,7 +80,17 @@ pub const UNUSED_SUPPRESSION: &str = "unused-suppression";
 
 /// Every rule, in catalogue order.
 pub fn all() -> &'static [Rule] {
-    &[missing_half_offset::RULE]
+    &[
+        missing_half_offset::RULE,
+        corner_aligned_extent::RULE,
+        round_to_pixel::RULE,
+        double_half_offset::RULE,
+        corner_centered_jitter::RULE,
+        integer_division_before_cast::RULE,
+        unclamped_texel_index::RULE,
+        truncating_coordinate_cast::RULE,
+        signed_remainder_wrap::RULE,
+    ]
 }
 
 pub fn find(id: &str) -> Option<&'static Rule> {
