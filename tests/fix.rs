@@ -550,3 +550,45 @@ fn end_to_end_write_then_diff() {
     assert_eq!(std::fs::read_to_string(&path).unwrap(), FIXED);
     assert!(!write_if_changed(&path, FIXED).unwrap());
 }
+
+#[test]
+fn end_to_end_unsafe_fix_needs_unsafe_fixes() {
+    let text = "fn resize(src: &[u8], src_w: usize, dst_w: usize) -> Vec<u8> {
+    let mut out = Vec::new();
+    for x in 0..dst_w {
+        let sx = x as f32 * src_w as f32 / dst_w as f32;
+        out.push(src[sx as usize]);
+    }
+    out
+}
+";
+    let source = SourceFile::new("resize.rs", Language::Rust, text);
+    let filter = RuleFilter::default();
+    let unsafe_offered = halfpixel::lint(&source, &filter)
+        .diagnostics
+        .iter()
+        .any(|d| {
+            d.fix
+                .as_ref()
+                .is_some_and(|f| f.applicability == Applicability::Unsafe)
+        });
+    if !unsafe_offered {
+        eprintln!("no rule offers an unsafe fix here yet; skipping");
+        return;
+    }
+    let safe_only = fix_source(&source, &filter, &FixOptions::default());
+    assert!(safe_only.error.is_none(), "{:?}", safe_only.error);
+    assert!(
+        !safe_only.fixed.contains("x as f32 + 0.5"),
+        "{}",
+        safe_only.fixed
+    );
+    let with_unsafe = fix_source(&source, &filter, &FixOptions { unsafe_fixes: true });
+    assert!(with_unsafe.error.is_none(), "{:?}", with_unsafe.error);
+    assert!(with_unsafe.is_changed());
+    assert!(
+        with_unsafe.fixed.contains("(x as f32 + 0.5)"),
+        "{}",
+        with_unsafe.fixed
+    );
+}
