@@ -445,9 +445,11 @@ fn unused_diagnostic(
     let mut reasons = Vec::new();
     let mut keep = Vec::new();
     for (id, used) in &s.ids {
-        if !is_known_rule(id) {
+        if *used {
+            keep.push(id.as_str());
+        } else if !is_known_rule(id) {
             reasons.push(format!("unknown rule id `{id}` in suppression"));
-        } else if *used || !filter.enabled(id) || id == UNUSED_SUPPRESSION {
+        } else if !filter.enabled(id) || id == UNUSED_SUPPRESSION {
             keep.push(id.as_str());
         } else if s.file_level {
             reasons.push(format!(

@@ -1,0 +1,414 @@
+//! The `halfpixel` and `cargo-halfpixel` command lines, run as built.
+
+use std::fs;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn halfpixel(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_halfpixel"))
+        .args(args)
+        .current_dir(dir)
+        .env_remove("HALFPIXEL_INTERNAL_TEST_PANIC")
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("run halfpixel")
+}
+
+fn code(o: &Output) -> i32 {
+    o.status.code().expect("exit code")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn all_output(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+fn write(dir: &Path, rel: &str, text: &str) {
+    let p = dir.join(rel);
+    fs::create_dir_all(p.parent().unwrap()).unwrap();
+    fs::write(p, text).unwrap();
+}
+
+/// A file with a finding that exists whatever rules are in the catalogue: a
+/// suppression naming an unknown rule (`unused-suppression`, safe fix).
+const FINDING: &str = "fn f() -> i32 {\n    1 // halfpixel: allow(no-such-rule) stale\n}\n";
+const FINDING_FIXED: &str = "fn f() -> i32 {\n    1\n}\n";
+const CLEAN: &str = "fn f() -> i32 {\n    1\n}\n";
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
+}
+
+#[test]
+fn clean_folder_exits_0() {
+    let d = tmp();
+    write(d.path(), "src/lib.rs", CLEAN);
+    write(
+        d.path(),
+        "shaders/a.wgsl",
+        "fn f() -> f32 { return 1.0; }\n",
+    );
+    let o = halfpixel(d.path(), &["check"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+}
+
+#[test]
+fn findings_exit_1() {
+    let d = tmp();
+    write(d.path(), "src/lib.rs", FINDING);
+    let o = halfpixel(d.path(), &["check", "--format", "concise"]);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("src/lib.rs:2:7: warning[unused-suppression]"),
+        "{out}"
+    );
+}
+
+#[test]
+fn ignore_unused_suppression_exits_0() {
+    let d = tmp();
+    write(d.path(), "src/lib.rs", FINDING);
+    let o = halfpixel(d.path(), &["check", "--ignore", "unused-suppression"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+}
+
+#[test]
+fn unknown_rule_id_is_a_usage_error() {
+    let d = tmp();
+    write(d.path(), "a.rs", CLEAN);
+    for flag in ["--select", "--ignore"] {
+        let o = halfpixel(
+            d.path(),
+            &["check", flag, "unused-suppression,no-such-rule"],
+        );
+        assert_eq!(code(&o), 2, "{flag}: {}", all_output(&o));
+        assert!(all_output(&o).contains("unknown rule id `no-such-rule`"));
+    }
+}
+
+#[test]
+fn bad_flag_and_bad_glob_are_usage_errors() {
+    let d = tmp();
+    assert_eq!(code(&halfpixel(d.path(), &["check", "--no-such-flag"])), 2);
+    assert_eq!(code(&halfpixel(d.path(), &["check", "--format", "xml"])), 2);
+    assert_eq!(
+        code(&halfpixel(d.path(), &["check", "--exclude", "a[b"])),
+        2
+    );
+    assert_eq!(code(&halfpixel(d.path(), &["no-such-command"])), 2);
+    assert_eq!(code(&halfpixel(d.path(), &["check", "--fix", "--diff"])), 2);
+}
+
+#[test]
+fn missing_path_exits_2_and_the_run_goes_on() {
+    let d = tmp();
+    write(d.path(), "a.rs", FINDING);
+    let o = halfpixel(
+        d.path(),
+        &["check", "--format", "concise", "nope.rs", "a.rs"],
+    );
+    assert_eq!(code(&o), 2, "{}", all_output(&o));
+    let all = all_output(&o);
+    assert!(all.contains("nope.rs"), "{all}");
+    assert!(all.contains("a.rs:2:7"), "{all}");
+}
+
+#[test]
+fn exclude_globs_skip_files_and_folders() {
+    let d = tmp();
+    write(d.path(), "src/lib.rs", CLEAN);
+    write(d.path(), "vendor/x/lib.rs", FINDING);
+    write(d.path(), "src/gen.gen.rs", FINDING);
+    write(d.path(), "crates/a/tests/t.rs", FINDING);
+    let o = halfpixel(
+        d.path(),
+        &[
+            "check",
+            "--exclude",
+            "vendor",
+            "--exclude",
+            "*.gen.rs",
+            "--exclude=crates/*/tests",
+        ],
+    );
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    let o = halfpixel(d.path(), &["check", "--exclude", "vendor"]);
+    assert_eq!(code(&o), 1);
+}
+
+#[test]
+fn hidden_folders_and_target_are_skipped() {
+    let d = tmp();
+    write(d.path(), "src/lib.rs", CLEAN);
+    write(d.path(), "target/debug/build/x.rs", FINDING);
+    write(d.path(), ".git/hooks/x.rs", FINDING);
+    write(
+        d.path(),
+        ".hidden/x.wgsl",
+        "// halfpixel: allow(no-such-rule)\n",
+    );
+    write(d.path(), "src/notes.txt", FINDING);
+    let o = halfpixel(d.path(), &["check", "--statistics"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert!(
+        stdout(&o).contains("rust: 1 analysed, 0 skipped"),
+        "{}",
+        stdout(&o)
+    );
+    assert!(stdout(&o).contains("wgsl: 0 analysed, 0 skipped"));
+}
+
+#[test]
+fn explicit_file_is_linted_wherever_it_is() {
+    let d = tmp();
+    write(d.path(), "target/x.rs", FINDING);
+    write(d.path(), ".hidden/y.rs", FINDING);
+    write(d.path(), "notes.txt", FINDING);
+    // An explicit file wins over folder rules, extensions and --exclude.
+    for p in ["target/x.rs", ".hidden/y.rs", "notes.txt"] {
+        let o = halfpixel(d.path(), &["check", "--exclude", "*.rs", p]);
+        assert_eq!(code(&o), 1, "{p}: {}", all_output(&o));
+    }
+    // An explicit folder is walked even if its name would be skipped.
+    let o = halfpixel(d.path(), &["check", "target"]);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    let o = halfpixel(d.path(), &["check", "--exclude", "*.rs", "target"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+}
+
+#[test]
+fn output_is_sorted_by_path() {
+    let d = tmp();
+    let names: Vec<String> = (0..40).map(|i| format!("m{:02}.rs", 39 - i)).collect();
+    for n in &names {
+        write(d.path(), &format!("src/{n}"), FINDING);
+    }
+    let o = halfpixel(d.path(), &["check", "--format", "concise"]);
+    let out = stdout(&o);
+    let lines: Vec<&str> = out
+        .lines()
+        .filter(|l| l.starts_with("src/"))
+        .map(|l| l.split(':').next().unwrap())
+        .collect();
+    let mut sorted = lines.clone();
+    sorted.sort();
+    assert_eq!(lines.len(), 40);
+    assert_eq!(lines, sorted);
+}
+
+#[test]
+fn rules_lists_every_rule() {
+    let d = tmp();
+    let o = halfpixel(d.path(), &["rules"]);
+    assert_eq!(code(&o), 0);
+    let out = stdout(&o);
+    assert!(out.starts_with("ID"), "{out}");
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("unused-suppression"))
+        .expect("unused-suppression listed");
+    assert!(line.contains("warning") && line.contains("safe"), "{line}");
+    for r in halfpixel::rules::all() {
+        let line = out
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(r.id))
+            .unwrap_or_else(|| panic!("{} not listed", r.id));
+        assert!(line.contains(r.level.name()) && line.contains(r.fix.name()));
+        assert!(line.contains(r.summary()));
+    }
+}
+
+#[test]
+fn explain_prints_the_docs() {
+    let d = tmp();
+    let o = halfpixel(d.path(), &["explain", "unused-suppression"]);
+    assert_eq!(code(&o), 0);
+    assert!(stdout(&o).contains("## What it does"));
+    for r in halfpixel::rules::all() {
+        let o = halfpixel(d.path(), &["explain", r.id]);
+        assert_eq!(code(&o), 0);
+        assert_eq!(stdout(&o).trim_end(), r.docs.trim_end());
+    }
+    let o = halfpixel(d.path(), &["explain", "no-such-rule"]);
+    assert_eq!(code(&o), 2);
+    assert!(all_output(&o).contains("unknown rule id `no-such-rule`"));
+}
+
+#[test]
+fn diff_prints_a_patch_and_writes_nothing() {
+    let d = tmp();
+    write(d.path(), "a.rs", FINDING);
+    let o = halfpixel(d.path(), &["check", "--diff"]);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    let out = stdout(&o);
+    assert!(out.contains("a.rs"), "{out}");
+    assert!(
+        out.contains("-    1 // halfpixel: allow(no-such-rule) stale"),
+        "{out}"
+    );
+    assert!(out.contains("+    1\n"), "{out}");
+    assert_eq!(fs::read_to_string(d.path().join("a.rs")).unwrap(), FINDING);
+    // Nothing to change: exit 0, no output.
+    write(d.path(), "a.rs", CLEAN);
+    let o = halfpixel(d.path(), &["check", "--diff"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert_eq!(stdout(&o), "");
+}
+
+#[test]
+fn fix_writes_the_fixes() {
+    let d = tmp();
+    write(d.path(), "a.rs", FINDING);
+    write(d.path(), "b.rs", CLEAN);
+    let before = fs::metadata(d.path().join("b.rs"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    let o = halfpixel(d.path(), &["check", "--fix"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert_eq!(
+        fs::read_to_string(d.path().join("a.rs")).unwrap(),
+        FINDING_FIXED
+    );
+    let after = fs::metadata(d.path().join("b.rs"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    assert_eq!(before, after, "an unchanged file is not rewritten");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("applied 1 fix in 1 file"));
+}
+
+#[test]
+fn statistics_summary_lines() {
+    let d = tmp();
+    write(d.path(), "a.rs", FINDING);
+    write(d.path(), "b.rs", CLEAN);
+    write(d.path(), "c.wgsl", "fn f() -> f32 { return 1.0; }\n");
+    fs::write(d.path().join("bad.wgsl"), [0xff, 0xfe, 0x00]).unwrap();
+    let o = halfpixel(d.path(), &["check", "--statistics"]);
+    let out = stdout(&o);
+    assert!(
+        out.lines().any(|l| l == "rust: 2 analysed, 0 skipped"),
+        "{out}"
+    );
+    assert!(
+        out.lines().any(|l| l == "wgsl: 1 analysed, 1 skipped"),
+        "{out}"
+    );
+    assert!(out.contains("  skipped bad.wgsl: not valid UTF-8"), "{out}");
+    assert!(out.contains("  unused-suppression: 1"), "{out}");
+    // Machine formats keep stdout clean: statistics go to stderr.
+    let o = halfpixel(d.path(), &["check", "--statistics", "--format", "json"]);
+    let _: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json on stdout");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("rust: 2 analysed, 0 skipped"));
+}
+
+#[test]
+fn json_and_sarif_are_json() {
+    let d = tmp();
+    write(d.path(), "a.rs", FINDING);
+    for f in ["json", "sarif"] {
+        let o = halfpixel(d.path(), &["check", "--format", f]);
+        assert_eq!(code(&o), 1);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect(f);
+        assert!(v.to_string().contains("unused-suppression"), "{f}");
+    }
+}
+
+#[test]
+fn help_documents_the_exit_status() {
+    let d = tmp();
+    let o = halfpixel(d.path(), &["check", "--help"]);
+    assert_eq!(code(&o), 0);
+    let out = stdout(&o);
+    assert!(out.contains("Exit status:"), "{out}");
+    assert!(out.contains("does not parse"), "{out}");
+}
+
+fn cargo_halfpixel(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cargo-halfpixel"))
+        .args(args)
+        .current_dir(dir)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("run cargo-halfpixel")
+}
+
+fn workspace(d: &Path) {
+    write(
+        d,
+        "Cargo.toml",
+        "[workspace]\nmembers = [\"crates/*\"]\nresolver = \"2\"\n",
+    );
+    for m in ["a", "b"] {
+        write(
+            d,
+            &format!("crates/{m}/Cargo.toml"),
+            &format!("[package]\nname = \"{m}\"\nversion = \"0.1.0\"\nedition = \"2021\"\n"),
+        );
+        write(d, &format!("crates/{m}/src/lib.rs"), CLEAN);
+    }
+    write(d, "crates/b/src/bad.rs", FINDING);
+    write(d, "crates/b/target/x.rs", FINDING);
+    write(d, "not_a_member/x.rs", FINDING);
+}
+
+#[test]
+fn cargo_subcommand_lints_the_workspace() {
+    let d = tmp();
+    workspace(d.path());
+    let o = cargo_halfpixel(
+        d.path(),
+        &["halfpixel", "--format", "concise", "--statistics"],
+    );
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    let out = stdout(&o);
+    assert!(out.contains("crates/b/src/bad.rs:2:7"), "{out}");
+    assert!(!out.contains("not_a_member"), "{out}");
+    assert!(!out.contains("target"), "{out}");
+    assert!(out.contains("rust: 3 analysed, 0 skipped"), "{out}");
+}
+
+#[test]
+fn cargo_subcommand_manifest_path_and_options() {
+    let d = tmp();
+    workspace(d.path());
+    let elsewhere = tmp();
+    let manifest = d.path().join("crates/a/Cargo.toml");
+    let o = cargo_halfpixel(
+        elsewhere.path(),
+        &["halfpixel", "--manifest-path", manifest.to_str().unwrap()],
+    );
+    // `crates/a` alone is a member of the workspace; cargo lints the whole
+    // workspace it belongs to.
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    let manifest = d.path().join("Cargo.toml");
+    let o = cargo_halfpixel(
+        elsewhere.path(),
+        &[
+            "halfpixel",
+            "check",
+            "--manifest-path",
+            manifest.to_str().unwrap(),
+            "--ignore",
+            "unused-suppression",
+        ],
+    );
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    let o = cargo_halfpixel(elsewhere.path(), &["halfpixel", "rules"]);
+    assert_eq!(code(&o), 0);
+    assert!(stdout(&o).contains("unused-suppression"));
+    let o = cargo_halfpixel(
+        elsewhere.path(),
+        &["halfpixel", "--manifest-path", "/nonexistent/Cargo.toml"],
+    );
+    assert_eq!(code(&o), 2);
+}
