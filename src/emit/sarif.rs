@@ -344,6 +344,8 @@ pub(super) fn emit(
             *n += 1;
 
             let mut primary_location = json!({ "physicalLocation": physical(primary) });
+            primary_location["physicalLocation"]["region"]["snippet"] =
+                json!({ "text": f.source.slice(primary) });
             if !d.primary.message.is_empty() {
                 primary_location["message"] = json!({ "text": d.primary.message });
             }
