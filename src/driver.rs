@@ -360,7 +360,7 @@ fn check_file(
             let at = e.utf8_error().valid_up_to();
             return fail(
                 InputErrorKind::NotUtf8,
-                format!("not valid UTF-8 (first invalid byte at offset {at}); skipped"),
+                format!("not valid UTF-8 (first invalid byte at offset {at})"),
             );
         }
     };

@@ -216,7 +216,7 @@ fn walk_one(root: &Path, excludes: &GlobSet, out: &mut Walked) {
             out.errors.push(WalkError {
                 path,
                 language: Some(language),
-                message: "not a regular file (FIFO, socket or device); skipped".to_string(),
+                message: "not a regular file (FIFO, socket or device)".to_string(),
                 explicit: false,
             });
         }
