@@ -519,9 +519,7 @@ impl<'a> Analysis<'a> {
 
     fn unknown_term_at(&self, mut id: ExprId, depth: usize) -> Option<ExprId> {
         loop {
-            let Some(p) = self.f.parent(id) else {
-                return None;
-            };
+            let p = self.f.parent(id)?;
             match self.kind(p) {
                 ExprKind::Paren(_) | ExprKind::Neg(_) | ExprKind::Cast(_) => id = p,
                 ExprKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r) => {

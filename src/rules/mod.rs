@@ -68,8 +68,7 @@ impl Rule {
     pub fn summary(&self) -> &'static str {
         self.docs
             .lines()
-            .skip_while(|l| l.starts_with('#') || l.trim().is_empty())
-            .next()
+            .find(|l| !l.starts_with('#') && !l.trim().is_empty())
             .unwrap_or("")
             .trim()
     }
