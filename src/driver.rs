@@ -547,7 +547,7 @@ fn guarded<T>(path: &Path, f: impl FnOnce() -> T) -> Result<T, String> {
         });
         format!(
             "internal error while linting {}: the linter panicked: {msg}; please report this bug",
-            path.display()
+            crate::emit::display_path(path)
         )
     })
 }
