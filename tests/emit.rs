@@ -331,3 +331,32 @@ fn bad_spans_do_not_panic() {
         render(format, &files, &[]);
     }
 }
+
+/// The example in docs/json-schema.md is real output: the docs cannot drift
+/// from the emitter.
+#[test]
+fn json_schema_doc_example_is_current() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/json-schema.md"))
+        .unwrap();
+    let example = doc.split("## Example").nth(1).expect("an Example section");
+    let json = example
+        .split("```json")
+        .nth(1)
+        .and_then(|s| s.split("```").next())
+        .expect("a json block");
+    let mut expected: Value = serde_json::from_str(json).expect("the example is JSON");
+    expected["tool"]["version"] = env!("CARGO_PKG_VERSION").into();
+
+    let (source, report) = uv_file();
+    let files = [FileOutput {
+        source: &source,
+        report: &report,
+    }];
+    let actual: Value = serde_json::from_str(&render(Format::Json, &files, &[])).unwrap();
+    assert_eq!(
+        actual,
+        expected,
+        "docs/json-schema.md's example differs from the output:\n{}",
+        serde_json::to_string_pretty(&actual).unwrap()
+    );
+}
