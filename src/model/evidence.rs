@@ -521,6 +521,9 @@ impl<'a> Analysis<'a> {
         loop {
             let p = self.f.parent(id)?;
             match self.kind(p) {
+                // Once converted to an integer it is an index; what is added
+                // to it then is index arithmetic (`y * w + x`), not an offset.
+                ExprKind::Cast(_) if self.f.exprs[p].ty.is_int() => return None,
                 ExprKind::Paren(_) | ExprKind::Neg(_) | ExprKind::Cast(_) => id = p,
                 ExprKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r) => {
                     let other = if *l == id { *r } else { *l };

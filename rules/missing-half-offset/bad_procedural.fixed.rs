@@ -1,0 +1,29 @@
+// Procedural images: UVs of every pixel.
+use image::{Rgb, RgbImage};
+
+pub fn gradient(img: &mut RgbImage) {
+    for (x, y, pixel) in img.enumerate_pixels_mut() {
+        let u = (x as f32 + 0.5) / img.width() as f32; //~ missing-half-offset
+        let v = (y as f32 + 0.5) * (1.0 / img.height() as f32); //~ missing-half-offset
+        *pixel = Rgb([(u * 255.0) as u8, (v * 255.0) as u8, 0]);
+    }
+}
+
+pub fn uv_rows(width: usize, height: usize) -> Vec<f32> {
+    let inv_w = 1.0 / width as f32;
+    (0..height)
+        .flat_map(|_| (0..width).map(move |x| (x as f32 + 0.5) * inv_w)) //~ missing-half-offset
+        .collect()
+}
+
+pub fn uv_grid(size: glam::UVec2) -> Vec<glam::Vec2> {
+    let mut uvs = Vec::new();
+    for y in 0..size.y {
+        for x in 0..size.x {
+            let pixel = glam::UVec2::new(x, y);
+            uvs.push((glam::Vec2::new(x as f32, y as f32) + 0.5) / size.as_vec2()); //~ missing-half-offset
+            let _ = pixel;
+        }
+    }
+    uvs
+}

@@ -1,0 +1,265 @@
+//! The rule corpus: `rules/<id>/bad_*.{rs,wgsl}` with `//~ <id>` on each
+//! offending line, `bad_*.fixed.{rs,wgsl}` with the result of the fixes, and
+//! `good_*.{rs,wgsl}` look-alikes that must stay silent.
+//!
+//! Per case the outcome is Validated, or one or more of:
+//! - Missing: an annotated line is not reported by its rule,
+//! - Noisy: a line without annotation is reported,
+//! - Wrong: an annotated line is reported, but by another rule,
+//! - Fix: the fixes do not converge, do not re-parse, differ from the
+//!   `.fixed` file, or leave the rule still reporting.
+//!
+//! Every failing case is listed before the test fails.
+//! `HALFPIXEL_BLESS=1 cargo test --test corpus` rewrites the `.fixed` files.
+//! `cargo test --test corpus -- <rule-id>` still runs everything but prints
+//! only the cases of rules whose id contains the filter.
+
+use halfpixel::fix::{fix_source, FixOptions};
+use halfpixel::rules;
+use halfpixel::source::{Language, SourceFile};
+use halfpixel::RuleFilter;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The first line of a bad file that asks for unsafe fixes too.
+const UNSAFE_MARKER: &str = "// halfpixel-test: unsafe-fixes";
+const MIN_FORMS: usize = 6;
+const MIN_LOOKALIKES: usize = 6;
+
+struct Case {
+    rule: String,
+    path: PathBuf,
+    language: Language,
+    bad: bool,
+}
+
+fn cases() -> Vec<Case> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");
+    let mut out = Vec::new();
+    for dir in std::fs::read_dir(&root).expect("rules/ exists") {
+        let dir = dir.unwrap().path();
+        if !dir.is_dir() {
+            continue;
+        }
+        let rule = dir.file_name().unwrap().to_string_lossy().into_owned();
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+        files.sort();
+        for path in files {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            let Some(language) = Language::from_path(&path) else {
+                continue;
+            };
+            if name.contains(".fixed.") {
+                continue;
+            }
+            let bad = name.starts_with("bad_");
+            if !bad && !name.starts_with("good_") {
+                continue;
+            }
+            out.push(Case {
+                rule: rule.clone(),
+                path,
+                language,
+                bad,
+            });
+        }
+    }
+    out.sort_by(|a, b| a.path.cmp(&b.path));
+    out
+}
+
+/// `(line, rule)` pairs from `//~ rule-a rule-b` annotations (1-based lines).
+fn annotations(text: &str) -> BTreeSet<(usize, String)> {
+    let mut out = BTreeSet::new();
+    for (i, line) in text.lines().enumerate() {
+        if let Some(pos) = line.find("//~") {
+            for id in line[pos + 3..].split(|c: char| c.is_whitespace() || c == ',') {
+                if !id.is_empty() {
+                    out.insert((i + 1, id.to_string()));
+                }
+            }
+        }
+    }
+    out
+}
+
+fn fixed_path(path: &Path) -> PathBuf {
+    let ext = path.extension().unwrap().to_string_lossy().into_owned();
+    let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+    path.with_file_name(format!("{stem}.fixed.{ext}"))
+}
+
+/// Checks one case; returns its failures.
+fn check_case(case: &Case, bless: bool) -> Vec<String> {
+    let text = std::fs::read_to_string(&case.path).unwrap();
+    let source = SourceFile::new(&case.path, case.language, text.clone());
+    let filter = RuleFilter::default();
+    let report = halfpixel::lint(&source, &filter);
+    let mut failures = Vec::new();
+    for p in &report.problems {
+        failures.push(format!("Problem: {}", p.message));
+    }
+    let expected = annotations(&text);
+    let reported: BTreeSet<(usize, String)> = report
+        .diagnostics
+        .iter()
+        .map(|d| (source.line_col(d.primary.span.start).line, d.rule.to_string()))
+        .collect();
+    let expected_lines: BTreeSet<usize> = expected.iter().map(|(l, _)| *l).collect();
+    for (line, rule) in &expected {
+        if !reported.contains(&(*line, rule.clone())) {
+            let others: Vec<&str> = reported
+                .iter()
+                .filter(|(l, _)| l == line)
+                .map(|(_, r)| r.as_str())
+                .collect();
+            if others.is_empty() {
+                failures.push(format!("Missing: line {line}: expected {rule}"));
+            } else {
+                failures.push(format!("Wrong: line {line}: expected {rule}, got {}", others.join(", ")));
+            }
+        }
+    }
+    for d in &report.diagnostics {
+        let line = source.line_col(d.primary.span.start).line;
+        if !expected_lines.contains(&line) {
+            failures.push(format!("Noisy: line {line}: {}: {}", d.rule, d.message));
+        }
+        let first = d.message.chars().next().unwrap_or(' ');
+        if first.is_uppercase() || d.message.ends_with('.') {
+            failures.push(format!(
+                "Style: line {line}: message must be lowercase without a trailing period: {}",
+                d.message
+            ));
+        }
+    }
+    if case.bad {
+        if expected.iter().all(|(_, r)| r != &case.rule) {
+            failures.push(format!("Corpus: a bad file of {} has no `//~ {}` line", case.rule, case.rule));
+        }
+        failures.extend(check_fix(case, &source, &report));
+    }
+    if bless {
+        bless_fixed(case, &source);
+    }
+    failures
+}
+
+fn fix_options(text: &str) -> FixOptions {
+    FixOptions {
+        unsafe_fixes: text.lines().next().is_some_and(|l| l.trim() == UNSAFE_MARKER),
+    }
+}
+
+fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -> Vec<String> {
+    let mut failures = Vec::new();
+    let opts = fix_options(&source.text);
+    let outcome = fix_source(source, &RuleFilter::default(), &opts);
+    if let Some(err) = &outcome.error {
+        failures.push(format!("Fix: {err}"));
+        return failures;
+    }
+    let fixed_file = fixed_path(&case.path);
+    match std::fs::read_to_string(&fixed_file) {
+        Ok(expected) if expected == outcome.fixed => {}
+        Ok(expected) => failures.push(format!(
+            "Fix: result differs from {}:\n{}",
+            fixed_file.display(),
+            halfpixel::fix::unified_diff(&fixed_file, &expected, &outcome.fixed)
+        )),
+        Err(_) => failures.push(format!("Fix: {} is missing (HALFPIXEL_BLESS=1 writes it)", fixed_file.display())),
+    }
+    // What the rule could fix in the original, it must not report after.
+    let fixable = report
+        .diagnostics
+        .iter()
+        .any(|d| d.rule == case.rule && d.fix.as_ref().is_some_and(|f| halfpixel::fix::applicable(f, &opts)));
+    if fixable {
+        let still: Vec<usize> = outcome
+            .report
+            .diagnostics
+            .iter()
+            .filter(|d| d.rule == case.rule)
+            .map(|d| {
+                let fixed_src = SourceFile::new(&case.path, case.language, outcome.fixed.clone());
+                fixed_src.line_col(d.primary.span.start).line
+            })
+            .collect();
+        if !still.is_empty() {
+            failures.push(format!("Fix: after fixing, {} still reports lines {still:?}", case.rule));
+        }
+    }
+    failures
+}
+
+fn bless_fixed(case: &Case, source: &SourceFile) {
+    if !case.bad {
+        return;
+    }
+    let outcome = fix_source(source, &RuleFilter::default(), &fix_options(&source.text));
+    if outcome.error.is_none() {
+        std::fs::write(fixed_path(&case.path), &outcome.fixed).unwrap();
+    }
+}
+
+/// Counts forms (annotated lines) and look-alikes (functions in good files)
+/// per rule and language.
+fn coverage(cases: &[Case]) -> BTreeMap<(String, &'static str), (usize, usize)> {
+    let mut out: BTreeMap<(String, &'static str), (usize, usize)> = BTreeMap::new();
+    for case in cases {
+        let text = std::fs::read_to_string(&case.path).unwrap();
+        let entry = out.entry((case.rule.clone(), case.language.name())).or_default();
+        if case.bad {
+            entry.0 += annotations(&text).iter().filter(|(_, r)| *r == case.rule).count();
+        } else {
+            entry.1 += text.matches("fn ").count();
+        }
+    }
+    out
+}
+
+#[test]
+fn corpus() {
+    let bless = std::env::var_os("HALFPIXEL_BLESS").is_some();
+    let filter: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+    let cases = cases();
+    assert!(!cases.is_empty(), "no corpus cases under rules/");
+    let mut report = String::new();
+    let mut failed = 0;
+    for case in &cases {
+        let failures = check_case(case, bless);
+        let shown = filter.as_ref().is_none_or(|f| case.rule.contains(f.as_str()));
+        if !failures.is_empty() {
+            failed += 1;
+        }
+        if shown {
+            let rel = case.path.strip_prefix(env!("CARGO_MANIFEST_DIR")).unwrap_or(&case.path);
+            if failures.is_empty() {
+                writeln!(report, "Validated  {}", rel.display()).unwrap();
+            } else {
+                for f in &failures {
+                    writeln!(report, "FAILED     {}: {f}", rel.display()).unwrap();
+                }
+            }
+        }
+    }
+    // Every rule has a corpus, with enough forms and look-alikes in Rust.
+    let cov = coverage(&cases);
+    let mut thin = Vec::new();
+    for rule in rules::all() {
+        let (forms, lookalikes) = cov.get(&(rule.id.to_string(), "rust")).copied().unwrap_or_default();
+        writeln!(report, "coverage   {:<30} rust: {forms} forms, {lookalikes} look-alikes", rule.id).unwrap();
+        if let Some((f, l)) = cov.get(&(rule.id.to_string(), "wgsl")) {
+            writeln!(report, "coverage   {:<30} wgsl: {f} forms, {l} look-alikes", rule.id).unwrap();
+        }
+        if forms < MIN_FORMS || lookalikes < MIN_LOOKALIKES {
+            thin.push(rule.id);
+        }
+    }
+    println!("{report}");
+    assert!(
+        failed == 0 && thin.is_empty(),
+        "{failed} corpus case(s) failed; rules with fewer than {MIN_FORMS} forms or {MIN_LOOKALIKES} look-alikes: {thin:?}"
+    );
+}
