@@ -273,7 +273,7 @@ fn human_is_rustc_style() {
         "error[parse-error]: expected an expression",
         "--> src/broken.rs:2:13",
         "error[invalid-utf8]: src/latin1.rs: stream did not contain valid UTF-8",
-        "found 1 problem (1 fixable with --fix); 2 files or parts of files could not be checked",
+        "found 1 problem (1 fixable with --fix); 2 errors kept code from being checked",
     ] {
         assert!(out.contains(needle), "missing {needle:?} in:\n{out}");
     }

@@ -146,11 +146,19 @@ fn render_diagnostic<W: WriteColor>(
     }
     match apply_edits(f.source, diag) {
         Some((fixed, spans)) if !spans.is_empty() => {
-            let fixed_file = SimpleFile::new(file.name().clone(), fixed);
-            // Underline each replacement in the fixed text.
-            let labels = spans
-                .iter()
-                .map(|s| Label::primary((), s.start..s.end))
+            let fixed_file = SimpleFile::new(file.name().clone(), fixed.as_str());
+            // Underline the changed code in the fixed text: replacements on
+            // one line are merged into one underline.
+            let mut merged: Vec<(usize, usize)> = Vec::new();
+            for s in &spans {
+                match merged.last_mut() {
+                    Some(last) if !fixed[last.1..s.start].contains('\n') => last.1 = s.end,
+                    _ => merged.push((s.start, s.end)),
+                }
+            }
+            let labels = merged
+                .into_iter()
+                .map(|(start, end)| Label::primary((), start..end))
                 .collect();
             let help = help.with_labels(labels);
             term::emit_to_write_style(w, config, &fixed_file, &help).map_err(io_err)?;

@@ -213,19 +213,20 @@ impl Summary {
 }
 
 impl std::fmt::Display for Summary {
-    /// `found 3 problems (2 fixable with --fix, 1 with --unsafe-fixes); 1 file could not be checked`
+    /// `found 3 problems (2 fixable with --fix, 1 more with --unsafe-fixes); 1 error kept code from being checked`
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.is_clean() {
-            return write!(f, "no problems found");
-        }
         let plural =
             |n: usize, one: &'static str, many: &'static str| if n == 1 { one } else { many };
-        write!(
-            f,
-            "found {} {}",
-            self.findings,
-            plural(self.findings, "problem", "problems")
-        )?;
+        if self.findings == 0 {
+            write!(f, "no problems found")?;
+        } else {
+            write!(
+                f,
+                "found {} {}",
+                self.findings,
+                plural(self.findings, "problem", "problems")
+            )?;
+        }
         match (self.fixable, self.unsafe_fixable) {
             (0, 0) => {}
             (n, 0) => write!(f, " ({n} fixable with --fix)")?,
@@ -235,13 +236,9 @@ impl std::fmt::Display for Summary {
         if self.errors > 0 {
             write!(
                 f,
-                "; {} {} could not be checked",
+                "; {} {} code from being checked",
                 self.errors,
-                plural(
-                    self.errors,
-                    "file or part of a file",
-                    "files or parts of files"
-                )
+                plural(self.errors, "error kept", "errors kept")
             )?;
         }
         Ok(())
