@@ -1025,3 +1025,504 @@ impl<'a> Analysis<'a> {
         }
     }
 }
+
+// ====================================================================
+// Helpers for `corner-aligned-extent` and `corner-centered-jitter`
+// (added by the owner of those rules; nothing above depends on them).
+// ====================================================================
+
+/// A random sample in a known interval: `rand()` in `[0, 1)`,
+/// `rng.gen_range(-0.5..0.5)`.
+#[derive(Clone, Copy, Debug)]
+pub struct RandomSample {
+    pub expr: ExprId,
+    pub lo: f64,
+    pub hi: f64,
+    /// The literal range argument (`-0.5..0.5`) of a ranged call.
+    pub range: Option<ExprId>,
+}
+
+impl RandomSample {
+    pub fn mean(&self) -> f64 {
+        (self.lo + self.hi) / 2.0
+    }
+}
+
+/// One term of a flattened sum, with its sign.
+#[derive(Clone, Copy, Debug)]
+pub struct Term {
+    pub expr: ExprId,
+    pub sign: f64,
+    /// The `let` binding this term was reached through, if any.
+    pub via: Option<BindingId>,
+}
+
+impl<'a> Analysis<'a> {
+    /// `extent_matches` and the plausibility check of `mapping()`: is
+    /// `extent` the extent the pixel index `index` runs over?
+    pub fn extent_fits_index(&self, index: &Index, extent: &Extent) -> bool {
+        self.extent_matches(index, extent) && self.grid_plausible(index, extent)
+    }
+
+    /// Is `id` a uniform random float in a literal interval? Recognizes
+    /// `rand()`, `random_double()`, `fastrand::f32()`, `rand::random::<f32>()`,
+    /// `rng.gen::<f32>()`, `rng.random()`, `rng.f32()`,
+    /// `rng.gen_range(a..b)`, `random_double_range(a, b)`.
+    pub fn random_sample(&self, id: ExprId) -> Option<RandomSample> {
+        let id = self.unparen(id);
+        if self.f.exprs[id].ty.is_int() {
+            return None;
+        }
+        let unit = Some(RandomSample {
+            expr: id,
+            lo: 0.0,
+            hi: 1.0,
+            range: None,
+        });
+        match self.kind(id) {
+            ExprKind::Call(name, args) => {
+                let last = last_segment(name);
+                if args.is_empty() {
+                    let unit_fn = matches!(
+                        last,
+                        "rand"
+                            | "random"
+                            | "random_double"
+                            | "random_float"
+                            | "random_f32"
+                            | "random_f64"
+                            | "rand_f32"
+                            | "rand_f64"
+                            | "randf"
+                            | "frand"
+                            | "drand48"
+                            | "random_unit"
+                    ) || matches!(name.as_str(), "fastrand::f32" | "fastrand::f64");
+                    return if unit_fn { unit } else { None };
+                }
+                if args.len() == 2
+                    && matches!(
+                        last,
+                        "random_double_range"
+                            | "random_range"
+                            | "rand_range"
+                            | "random_f32_range"
+                            | "random_float_range"
+                    )
+                {
+                    let lo = self.literal(args[0])?;
+                    let hi = self.literal(args[1])?;
+                    return Some(RandomSample {
+                        expr: id,
+                        lo,
+                        hi,
+                        range: None,
+                    });
+                }
+                None
+            }
+            ExprKind::Method(recv, name, args) => match (name.as_str(), args.len()) {
+                (
+                    "gen" | "r#gen" | "random" | "next_f32" | "next_f64" | "gen_f32" | "gen_f64",
+                    0,
+                ) => unit,
+                ("f32" | "f64", 0) => {
+                    let t = self.text(*recv).to_ascii_lowercase();
+                    (t.contains("rng") || t.contains("rand")).then_some(unit?)
+                }
+                ("gen_range" | "random_range", 1) => {
+                    let ExprKind::Range {
+                        start: Some(s),
+                        end: Some(e),
+                        ..
+                    } = self.kind(self.unparen(args[0]))
+                    else {
+                        return None;
+                    };
+                    Some(RandomSample {
+                        expr: id,
+                        lo: self.literal(*s)?,
+                        hi: self.literal(*e)?,
+                        range: Some(self.unparen(args[0])),
+                    })
+                }
+                ("gen_range" | "random_range", 2) => Some(RandomSample {
+                    expr: id,
+                    lo: self.literal(args[0])?,
+                    hi: self.literal(args[1])?,
+                    range: None,
+                }),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// Flattens a (non-integer) sum into signed terms, through parentheses,
+    /// negation and immutable `let`s that hold sums. Literal terms are kept
+    /// whole (`-0.5` is one term).
+    pub fn additive_terms(&self, id: ExprId) -> Vec<Term> {
+        let mut out = Vec::new();
+        self.collect_terms(id, 1.0, None, 0, &mut out);
+        out
+    }
+
+    fn collect_terms(
+        &self,
+        id: ExprId,
+        sign: f64,
+        via: Option<BindingId>,
+        depth: usize,
+        out: &mut Vec<Term>,
+    ) {
+        let inner = self.unparen(id);
+        if depth < MAX_DEPTH && self.literal(inner).is_none() {
+            match self.kind(inner) {
+                ExprKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r)
+                    if !self.f.exprs[inner].ty.is_int() =>
+                {
+                    self.collect_terms(*l, sign, via, depth + 1, out);
+                    let rs = if *op == BinOp::Sub { -sign } else { sign };
+                    self.collect_terms(*r, rs, via, depth + 1, out);
+                    return;
+                }
+                ExprKind::Neg(e) => {
+                    self.collect_terms(*e, -sign, via, depth + 1, out);
+                    return;
+                }
+                ExprKind::Var(b) => {
+                    if let Some(init) = self.let_init(*b) {
+                        let init_inner = self.unparen(init);
+                        if matches!(
+                            self.kind(init_inner),
+                            ExprKind::Binary(BinOp::Add | BinOp::Sub, ..)
+                        ) && !self.f.exprs[init_inner].ty.is_int()
+                        {
+                            self.collect_terms(init, sign, Some(*b), depth + 1, out);
+                            return;
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        out.push(Term {
+            expr: id,
+            sign,
+            via,
+        });
+    }
+}
+
+// ====================================================================
+// Helpers for the rules `round-to-pixel`, `unclamped-texel-index` and
+// `truncating-coordinate-cast`. Nothing above depends on them.
+// ====================================================================
+
+/// Functions and methods whose integer arguments are pixel indices. The
+/// second field says whether the access is bounds-checked (returns an
+/// `Option` or clips), which counts as a clamp.
+const PIXEL_ACCESSORS: &[(&str, bool)] = &[
+    ("get_pixel", false),
+    ("get_pixel_mut", false),
+    ("put_pixel", false),
+    ("unsafe_get_pixel", false),
+    ("unsafe_put_pixel", false),
+    ("pixel", false),
+    ("pixel_mut", false),
+    ("set_pixel", false),
+    ("blend_pixel", false),
+    ("textureLoad", false),
+    ("textureStore", false),
+    ("get", true),
+    ("get_mut", true),
+    ("get_pixel_checked", true),
+    ("get_pixel_mut_checked", true),
+];
+
+/// Where an integer value ends up used as a pixel index.
+#[derive(Clone, Debug)]
+pub struct IndexUse {
+    /// The indexing expression or accessor call.
+    pub site: ExprId,
+    pub label: Label,
+    /// Clamped on the way (`.min(w - 1)`, `.clamp(..)`, `% w`, a checked
+    /// accessor) or guarded by a comparison of a binding that holds it.
+    pub clamped: bool,
+}
+
+/// What a factor of a product says about a normalized coordinate.
+#[derive(Clone, Debug)]
+pub enum NormCoord {
+    /// A texture coordinate in `[0, 1]` (`u`, `uv.x`, `rec.u`, `in.tex_coords.y`).
+    Normalized(Label),
+    /// Wrapped or clamped below 1 beforehand (`u.fract()`, `u % 1.0`,
+    /// `u.clamp(0.0, 0.999)`): it never reaches 1.0.
+    Wrapped,
+}
+
+impl<'a> Analysis<'a> {
+    /// Every place the integer value `id` reaches as a pixel index, walking
+    /// up through conversions, integer arithmetic (`y * w + x`), vector
+    /// constructors, clamps and immutable `let`s (two levels).
+    pub fn index_uses(&self, id: ExprId) -> Vec<IndexUse> {
+        let mut out = Vec::new();
+        self.index_uses_at(id, false, 0, &mut out);
+        out
+    }
+
+    fn index_uses_at(
+        &self,
+        mut id: ExprId,
+        mut clamped: bool,
+        depth: usize,
+        out: &mut Vec<IndexUse>,
+    ) {
+        loop {
+            if let Some(b) = self.let_bound_to(id) {
+                if depth >= 3 {
+                    return;
+                }
+                let guarded = self.is_compared(b);
+                for u in self.f.uses(b).collect::<Vec<_>>() {
+                    self.index_uses_at(u, clamped || guarded, depth + 1, out);
+                }
+                return;
+            }
+            let Some(p) = self.f.parent(id) else {
+                return;
+            };
+            match self.kind(p) {
+                ExprKind::Paren(_) => {}
+                ExprKind::Cast(_) => {
+                    if self.f.exprs[p].ty.is_float() {
+                        return;
+                    }
+                }
+                ExprKind::Method(recv, name, args) if *recv == id => match name.as_str() {
+                    "min" | "clamp" | "rem_euclid" | "wrapping_rem" => clamped = true,
+                    "max" | "try_into" | "into" | "unwrap" | "expect" | "saturating_sub" => {}
+                    _ => return,
+                },
+                ExprKind::Method(_, name, args) if args.contains(&id) => {
+                    match PIXEL_ACCESSORS.iter().find(|(n, _)| n == name) {
+                        Some((_, checked)) => {
+                            out.push(IndexUse {
+                                site: p,
+                                label: Label {
+                                    span: self.span(p),
+                                    message: format!("used as a pixel index by `{name}` here"),
+                                },
+                                clamped: clamped || *checked,
+                            });
+                            return;
+                        }
+                        None if matches!(name.as_str(), "min" | "clamp") => clamped = true,
+                        None => return,
+                    }
+                }
+                ExprKind::Call(name, args) if args.contains(&id) => {
+                    let last = last_segment(name);
+                    if let Some((_, checked)) = PIXEL_ACCESSORS.iter().find(|(n, _)| *n == last) {
+                        out.push(IndexUse {
+                            site: p,
+                            label: Label {
+                                span: self.span(p),
+                                message: format!("used as a pixel index by `{last}` here"),
+                            },
+                            clamped: clamped || *checked,
+                        });
+                        return;
+                    }
+                    if matches!(last, "min" | "clamp") {
+                        clamped = true;
+                    } else if !(is_vector_constructor(name)
+                        || name == "(tuple)"
+                        || matches!(
+                            last,
+                            "vec2" | "vec3" | "uvec2" | "ivec2" | "vec2i" | "vec2u"
+                        ))
+                    {
+                        return;
+                    }
+                }
+                ExprKind::Binary(op, l, _) => match op {
+                    BinOp::Rem if *l == id => clamped = true,
+                    BinOp::Add | BinOp::Sub | BinOp::Mul if !self.f.exprs[p].ty.is_float() => {}
+                    _ => return,
+                },
+                ExprKind::Index(_, idx) if *idx == id => {
+                    out.push(IndexUse {
+                        site: p,
+                        label: Label {
+                            span: self.span(p),
+                            message: "used as a pixel index here".into(),
+                        },
+                        clamped,
+                    });
+                    return;
+                }
+                _ => return,
+            }
+            id = p;
+        }
+    }
+
+    /// Is the binding an operand of a comparison (`if tx >= w`), or clamped
+    /// by a later assignment?
+    pub fn is_compared(&self, b: BindingId) -> bool {
+        self.f.uses(b).any(|u| {
+            let up = self.through_conversions(u);
+            match self.f.parent(up).map(|p| self.kind(p)) {
+                Some(ExprKind::Binary(op, _, _)) => op.is_comparison(),
+                Some(ExprKind::Assign(..)) => true,
+                _ => false,
+            }
+        })
+    }
+
+    /// Is `id` a texture coordinate in `[0, 1]`?
+    pub fn norm_coord(&self, id: ExprId) -> Option<NormCoord> {
+        self.norm_coord_at(id, 0)
+    }
+
+    fn norm_coord_at(&self, id: ExprId, depth: usize) -> Option<NormCoord> {
+        if depth > MAX_DEPTH {
+            return None;
+        }
+        let id = self.strip(id);
+        let label = |what: &str| {
+            Some(NormCoord::Normalized(Label {
+                span: self.span(id),
+                message: format!("`{}` is a {what} in [0, 1]", self.text(id)),
+            }))
+        };
+        match self.kind(id) {
+            ExprKind::Var(b) => {
+                let binding = self.binding(*b);
+                if let Some(init) = self.let_init(*b) {
+                    if let Some(found) = self.norm_coord_at(init, depth + 1) {
+                        return Some(found);
+                    }
+                }
+                if self.f.exprs[id].ty.is_int() {
+                    return None;
+                }
+                is_norm_name(&binding.name)
+                    .then(|| label("normalized texture coordinate"))
+                    .flatten()
+            }
+            ExprKind::Field(base, comp) => {
+                if matches!(comp.as_str(), "u" | "v") {
+                    return label("texture coordinate");
+                }
+                component_axis(comp)?;
+                let base = self.strip(*base);
+                let base_name = match self.kind(base) {
+                    ExprKind::Var(b) => self.binding(*b).name.clone(),
+                    ExprKind::Field(_, n) => n.clone(),
+                    ExprKind::Name(n) => n.clone(),
+                    _ => return None,
+                };
+                if let ExprKind::Var(b) = self.kind(base) {
+                    if let Some(init) = self.let_init(*b) {
+                        if let Some(NormCoord::Wrapped) = self.norm_coord_at(init, depth + 1) {
+                            return Some(NormCoord::Wrapped);
+                        }
+                    }
+                }
+                let ws = words(&base_name);
+                let uvish = ws.iter().any(|w| {
+                    matches!(
+                        w.as_str(),
+                        "uv" | "uvs" | "texcoord" | "texcoords" | "st" | "tc"
+                    )
+                }) || (ws.iter().any(|w| w == "tex" || w == "texture")
+                    && ws.iter().any(|w| w == "coord" || w == "coords"));
+                uvish.then(|| label("texture coordinate")).flatten()
+            }
+            ExprKind::Method(recv, name, args) => match (name.as_str(), args.as_slice()) {
+                ("fract", []) => Some(NormCoord::Wrapped),
+                ("rem_euclid", [_]) => Some(NormCoord::Wrapped),
+                ("clamp", [_, hi]) | ("min", [hi]) => match self.literal(*hi) {
+                    Some(v) if v < 1.0 => Some(NormCoord::Wrapped),
+                    _ => self.norm_coord_at(*recv, depth + 1),
+                },
+                ("max", [_]) | ("abs", []) => self.norm_coord_at(*recv, depth + 1),
+                _ => None,
+            },
+            ExprKind::Call(name, args) => match (last_segment(name), args.as_slice()) {
+                ("fract", [_]) => Some(NormCoord::Wrapped),
+                ("clamp", [x, _, hi]) | ("min", [x, hi]) => match self.literal(*hi) {
+                    Some(v) if v < 1.0 => Some(NormCoord::Wrapped),
+                    _ => self.norm_coord_at(*x, depth + 1),
+                },
+                ("saturate", [x]) => self.norm_coord_at(*x, depth + 1),
+                _ => None,
+            },
+            ExprKind::Binary(BinOp::Rem, _, _) => Some(NormCoord::Wrapped),
+            // `1.0 - v`: the flipped coordinate is still in [0, 1].
+            ExprKind::Binary(BinOp::Sub, one, v) if self.is_literal(*one, 1.0) => {
+                self.norm_coord_at(*v, depth + 1)
+            }
+            _ => None,
+        }
+    }
+
+    /// Does the value come from a fragment `@builtin(position)` (through
+    /// fields, swizzles and lets)? Returns the binding.
+    pub fn frag_position(&self, id: ExprId) -> Option<BindingId> {
+        let mut id = self.strip(id);
+        for _ in 0..MAX_DEPTH {
+            match self.kind(id) {
+                ExprKind::Field(base, _) => id = self.strip(*base),
+                ExprKind::Var(b) => {
+                    if self.binding(*b).origin == Origin::Builtin(Builtin::FragPosition) {
+                        return Some(*b);
+                    }
+                    id = self.strip(self.let_init(*b)?);
+                }
+                _ => return None,
+            }
+        }
+        None
+    }
+}
+
+/// Names of normalized texture coordinates: `u`, `v`, `uv`, `tex_u`, `s`, `t`.
+pub fn is_norm_name(name: &str) -> bool {
+    let ws = words(name);
+    matches!(
+        ws.last().map(|s| s.as_str()),
+        Some("u" | "v" | "uv" | "tu" | "tv" | "s" | "t" | "texcoord")
+    )
+}
+
+/// Names of tile/cell/chunk sizes: `TILE_SIZE`, `cell_size`, `chunk_width`,
+/// `grid_spacing`, `self.tile_w`.
+pub fn is_tile_size_name(name: &str) -> bool {
+    let ws = words(name);
+    let Some(last) = ws.last() else { return false };
+    let tileish = |w: &String| {
+        matches!(
+            w.as_str(),
+            "tile" | "cell" | "chunk" | "grid" | "voxel" | "sector" | "block" | "region"
+        )
+    };
+    let sizeish = matches!(
+        last.as_str(),
+        "size"
+            | "width"
+            | "height"
+            | "w"
+            | "h"
+            | "dim"
+            | "side"
+            | "extent"
+            | "spacing"
+            | "pitch"
+            | "len"
+            | "length"
+    );
+    (sizeish && ws[..ws.len() - 1].iter().any(tileish)) || (ws.len() == 1 && tileish(last))
+}
