@@ -1,0 +1,53 @@
+// Wraps that are already right, and remainders that are not wraps.
+pub struct Ring {
+    pub width: i32,
+    pub height: i32,
+}
+
+impl Ring {
+    pub fn left(&self, x: i32) -> i32 {
+        // The extent is added first, so the sum stays non-negative.
+        (x + self.width - 1) % self.width
+    }
+
+    pub fn wrap(&self, x: i32) -> i32 {
+        ((x % self.width) + self.width) % self.width
+    }
+
+    pub fn wrap_euclid(&self, x: i32, dx: i32) -> i32 {
+        (x + dx).rem_euclid(self.width)
+    }
+}
+
+pub fn unsigned_column(i: usize, width: usize) -> usize {
+    i % width
+}
+
+pub fn unsigned_next(x: u32, width: u32) -> u32 {
+    (x + 1) % width
+}
+
+pub fn checker(x: i32, y: i32) -> bool {
+    // Parity: `== 0` works for negative sums too.
+    (x + y) % 2 == 0
+}
+
+pub fn pattern(x: i32, y: i32) -> i32 {
+    (x * 3 + y * 5) % 7
+}
+
+pub fn grid_line(x: i32, origin_x: i32, spacing_width: i32) -> bool {
+    (x - origin_x) % spacing_width == 0
+}
+
+pub fn hash(x: i32, y: i32, table_size: i32) -> i32 {
+    (x.wrapping_mul(73856093) ^ y.wrapping_mul(19349663)) % table_size
+}
+
+pub fn phase(t: f32, period: f32) -> f32 {
+    (t * 0.5) % period
+}
+
+pub fn fract_uv(u: f32) -> f32 {
+    (u * 4.0) % 1.0
+}
