@@ -6,8 +6,8 @@ pub fn gradient(width: u32, height: u32) -> RgbImage {
     let mut img: RgbImage = ImageBuffer::new(width, height);
     for y in 0..height {
         for x in 0..width {
-            let r = x as f32 / width as f32; //~ integer-division-before-cast
-            let g = y as f32 / height as f32; //~ integer-division-before-cast
+            let r = (x as f32 + 0.5) / width as f32; //~ integer-division-before-cast
+            let g = (y as f32 + 0.5) / height as f32; //~ integer-division-before-cast
             img.put_pixel(x, y, Rgb([(r * 255.0) as u8, (g * 255.0) as u8, 64]));
         }
     }
@@ -30,8 +30,8 @@ pub fn ndc_rays(w: usize, h: usize) -> Vec<(f32, f32)> {
     let mut rays = Vec::new();
     for py in 0..h {
         for px in 0..w {
-            let ndc_x = px as f32 / w as f32 * 2.0 - 1.0; //~ integer-division-before-cast
-            let ndc_y = 1.0 - 2.0 * py as f32 / h as f32; //~ integer-division-before-cast
+            let ndc_x = (px as f32 + 0.5) / w as f32 * 2.0 - 1.0; //~ integer-division-before-cast
+            let ndc_y = 1.0 - 2.0 * (py as f32 + 0.5) / h as f32; //~ integer-division-before-cast
             rays.push((ndc_x, ndc_y));
         }
     }
