@@ -1431,15 +1431,9 @@ impl<'a> Analysis<'a> {
                         }
                     }
                 }
-                let ws = words(&base_name);
-                let uvish = ws.iter().any(|w| {
-                    matches!(
-                        w.as_str(),
-                        "uv" | "uvs" | "texcoord" | "texcoords" | "st" | "tc"
-                    )
-                }) || (ws.iter().any(|w| w == "tex" || w == "texture")
-                    && ws.iter().any(|w| w == "coord" || w == "coords"));
-                uvish.then(|| label("texture coordinate")).flatten()
+                is_uv_name(&base_name)
+                    .then(|| label("texture coordinate"))
+                    .flatten()
             }
             ExprKind::Method(recv, name, args) => match (name.as_str(), args.as_slice()) {
                 ("fract", []) => Some(NormCoord::Wrapped),
@@ -1461,6 +1455,19 @@ impl<'a> Analysis<'a> {
                 _ => None,
             },
             ExprKind::Binary(BinOp::Rem, _, _) => Some(NormCoord::Wrapped),
+            // `uv[0]`, `tex_coords[1]`
+            ExprKind::Index(base, i) if matches!(self.literal(*i), Some(v) if v == 0.0 || v == 1.0) =>
+            {
+                let base = self.strip(*base);
+                let name = match self.kind(base) {
+                    ExprKind::Var(b) => self.binding(*b).name.clone(),
+                    ExprKind::Field(_, n) => n.clone(),
+                    _ => return None,
+                };
+                is_uv_name(&name)
+                    .then(|| label("texture coordinate"))
+                    .flatten()
+            }
             // `1.0 - v`: the flipped coordinate is still in [0, 1].
             ExprKind::Binary(BinOp::Sub, one, v) if self.is_literal(*one, 1.0) => {
                 self.norm_coord_at(*v, depth + 1)
@@ -1525,4 +1532,16 @@ pub fn is_tile_size_name(name: &str) -> bool {
             | "length"
     );
     (sizeish && ws[..ws.len() - 1].iter().any(tileish)) || (ws.len() == 1 && tileish(last))
+}
+
+/// Names of texture-coordinate vectors: `uv`, `tex_coords`, `texcoord`, `st`.
+pub fn is_uv_name(name: &str) -> bool {
+    let ws = words(name);
+    ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "uv" | "uvs" | "texcoord" | "texcoords" | "st" | "tc"
+        )
+    }) || (ws.iter().any(|w| w == "tex" || w == "texture")
+        && ws.iter().any(|w| w == "coord" || w == "coords"))
 }

@@ -1,5 +1,8 @@
 use super::{Context, FixAvailability, Rule};
-use crate::diagnostic::{Diagnostic, Level};
+use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
+use crate::model::evidence::{is_tile_size_name, words, Analysis};
+use crate::model::{BinOp, ExprId, ExprKind, Origin};
+use crate::source::{Language, Span};
 
 pub const RULE: Rule = Rule {
     id: "truncating-coordinate-cast",
@@ -9,4 +12,278 @@ pub const RULE: Rule = Rule {
     check,
 };
 
-fn check(_ctx: &Context, _out: &mut Vec<Diagnostic>) {}
+fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
+    for f in ctx.functions() {
+        let a = Analysis::new(f, ctx.source);
+        for id in f.ids() {
+            let ExprKind::Cast(inner) = a.kind(id) else {
+                continue;
+            };
+            if !f.exprs[id].ty.is_signed_int() || f.exprs[*inner].ty.is_int() {
+                continue;
+            }
+            if clamped_at_zero(&a, id) {
+                continue;
+            }
+            let Some(found) = tile_coordinate(&a, *inner) else {
+                continue;
+            };
+            out.push(diagnostic(ctx, &a, id, *inner, found));
+        }
+    }
+}
+
+struct Found {
+    tile: ExprId,
+    negative: Label,
+}
+
+/// `world_x / TILE_SIZE`, `(p.x - origin.x) / cell_size`, `x * inv_cell`
+/// (through immutable lets): a float position that can be negative, divided
+/// by a tile, cell or chunk size.
+fn tile_coordinate(a: &Analysis, value: ExprId) -> Option<Found> {
+    let q = a.unparen(value);
+    let q = match a.kind(q) {
+        ExprKind::Var(b) => a.let_init(*b).map(|i| a.unparen(i))?,
+        _ => q,
+    };
+    if !matches!(a.kind(q), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..)) {
+        return None;
+    }
+    let factors = a.factors(q);
+    let [num] = factors.num.as_slice() else {
+        return None;
+    };
+    let [tile] = factors.den.as_slice() else {
+        return None;
+    };
+    if !is_tile_size(a, *tile) {
+        return None;
+    }
+    if !floatish(a, *num) && !floatish(a, *tile) {
+        return None;
+    }
+    let negative = can_be_negative(a, *num, 0)?;
+    Some(Found {
+        tile: *tile,
+        negative,
+    })
+}
+
+fn name_of(a: &Analysis, id: ExprId) -> Option<String> {
+    match a.kind(a.strip(id)) {
+        ExprKind::Var(b) => Some(a.binding(*b).name.clone()),
+        ExprKind::Name(n) => Some(n.clone()),
+        ExprKind::Field(base, comp) if matches!(comp.as_str(), "x" | "y" | "z" | "0" | "1") => {
+            name_of(a, *base)
+        }
+        ExprKind::Field(_, n) => Some(n.clone()),
+        ExprKind::Method(_, n, args) if args.is_empty() => Some(n.clone()),
+        _ => None,
+    }
+}
+
+fn is_tile_size(a: &Analysis, id: ExprId) -> bool {
+    name_of(a, id).is_some_and(|n| is_tile_size_name(&n))
+}
+
+/// Some evidence that the arithmetic is in floating point.
+fn floatish(a: &Analysis, id: ExprId) -> bool {
+    let ty = a.f.exprs[id].ty;
+    if ty.is_float() {
+        return true;
+    }
+    if ty.is_int() {
+        return false;
+    }
+    match a.kind(id) {
+        ExprKind::Lit { is_float, .. } => *is_float,
+        ExprKind::Paren(i) | ExprKind::Neg(i) => floatish(a, *i),
+        ExprKind::Binary(_, l, r) => floatish(a, *l) || floatish(a, *r),
+        ExprKind::Field(base, _) => {
+            // bevy's `Transform::translation` is a `Vec3`
+            name_of(a, *base).is_some_and(|n| n == "translation")
+        }
+        ExprKind::Var(b) => a.let_init(*b).is_some_and(|i| floatish(a, i)),
+        _ => false,
+    }
+}
+
+/// Evidence that a position can be negative: a difference, or a world,
+/// camera-relative or object position; `None` when it is plainly
+/// non-negative (an unsigned index, `.abs()`, `.max(0.0)`, a screen position).
+fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
+    if depth > 6 {
+        return None;
+    }
+    let id = a.unparen(id);
+    if a.index(id).is_some() || a.extent(id).is_some() {
+        return None;
+    }
+    match a.kind(id) {
+        ExprKind::Binary(BinOp::Sub, l, r) => {
+            if a.literal(*r).is_some_and(|v| v <= 0.0) {
+                return can_be_negative(a, *l, depth + 1);
+            }
+            if a.extent(*l).is_some() || a.literal(*l).is_some() {
+                // `width - x`: a distance from an edge, usually non-negative
+                return None;
+            }
+            Some(Label {
+                span: a.span(id),
+                message: format!("`{}` is a difference, it can be negative", a.text(id)),
+            })
+        }
+        ExprKind::Binary(BinOp::Add, l, r) => {
+            can_be_negative(a, *l, depth + 1).or_else(|| can_be_negative(a, *r, depth + 1))
+        }
+        ExprKind::Neg(_) => Some(Label {
+            span: a.span(id),
+            message: format!("`{}` is negated, it can be negative", a.text(id)),
+        }),
+        ExprKind::Method(recv, name, args) => match name.as_str() {
+            "abs" | "max" | "clamp" | "length" | "len" | "sqrt" | "floor" | "ceil" | "round"
+            | "trunc" => None,
+            "min" if args.len() == 1 => can_be_negative(a, *recv, depth + 1),
+            _ => None,
+        },
+        ExprKind::Var(b) => {
+            let binding = a.binding(*b);
+            if binding.ty.is_unsigned_int() {
+                return None;
+            }
+            if let Origin::Let { init: Some(init) } = binding.origin {
+                if !binding.mutated {
+                    if let Some(l) = can_be_negative(a, init, depth + 1) {
+                        return Some(l);
+                    }
+                    if a.let_init(*b).is_some() && !is_world_name(&binding.name) {
+                        return None;
+                    }
+                }
+            }
+            world_label(a, id, &binding.name)
+        }
+        ExprKind::Field(..) | ExprKind::Name(_) => {
+            let text = a.text(id).to_string();
+            let name = text.rsplit(['.', ':']).find(|s| !s.is_empty())?.to_string();
+            let full = text.replace(['.', ':'], "_");
+            if is_world_name(&full) {
+                world_label(a, id, &full).or_else(|| world_label(a, id, &name))
+            } else {
+                None
+            }
+        }
+        _ => None,
+    }
+}
+
+fn world_label(a: &Analysis, id: ExprId, name: &str) -> Option<Label> {
+    is_world_name(name).then(|| Label {
+        span: a.span(id),
+        message: format!("`{}` is a world position, it can be negative", a.text(id)),
+    })
+}
+
+/// Names of positions in an unbounded space: `world_x`, `pos`, `translation`,
+/// `camera.x`, `player.position`; not screen, window, cursor or pixel positions.
+fn is_world_name(name: &str) -> bool {
+    let ws = words(name);
+    let worldish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "world"
+                | "translation"
+                | "pos"
+                | "position"
+                | "camera"
+                | "cam"
+                | "player"
+                | "entity"
+                | "target"
+                | "relative"
+                | "rel"
+                | "local"
+        )
+    });
+    let screenish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "screen"
+                | "window"
+                | "cursor"
+                | "mouse"
+                | "pixel"
+                | "viewport"
+                | "ui"
+                | "texel"
+                | "size"
+                | "width"
+                | "height"
+                | "len"
+                | "count"
+                | "index"
+                | "idx"
+        )
+    });
+    worldish && !screenish
+}
+
+/// `(x / tile) as i32` immediately clamped to `>= 0` (`.max(0)`,
+/// `.clamp(0, n)`): truncation and floor agree there.
+fn clamped_at_zero(a: &Analysis, id: ExprId) -> bool {
+    let up = a.through_conversions(id);
+    let Some(p) = a.f.parent(up) else {
+        return false;
+    };
+    match a.kind(p) {
+        ExprKind::Method(recv, name, args) if *recv == up => match (name.as_str(), args.as_slice())
+        {
+            ("max", [lo]) | ("clamp", [lo, _]) => a.literal(*lo).is_some_and(|v| v >= 0.0),
+            _ => false,
+        },
+        ExprKind::Call(name, args) => match (name.as_str(), args.as_slice()) {
+            ("max", [_, lo]) | ("clamp", [_, lo, _]) => a.literal(*lo).is_some_and(|v| v >= 0.0),
+            _ => false,
+        },
+        _ => false,
+    }
+}
+
+fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, value: ExprId, found: Found) -> Diagnostic {
+    let value_text = a.text(value);
+    let tile_text = a.text(found.tile);
+    let message = format!("coordinate `{value_text}` is truncated toward zero instead of floored");
+    let span = a.span(value);
+    let edits = match ctx.language() {
+        Language::Rust => vec![Edit {
+            span: Span::new(span.end, span.end),
+            replacement: ".floor()".into(),
+        }],
+        _ => vec![
+            Edit {
+                span: Span::new(span.start, span.start),
+                replacement: "floor(".into(),
+            },
+            Edit {
+                span: Span::new(span.end, span.end),
+                replacement: ")".into(),
+            },
+        ],
+    };
+    Diagnostic::new(RULE.id, RULE.level, message, a.span(id))
+        .with_primary_label("`as` truncates toward zero: -0.5 becomes 0, not -1")
+        .with_label(found.negative.span, found.negative.message)
+        .with_label(
+            a.span(found.tile),
+            format!("divided by the tile size `{tile_text}` here"),
+        )
+        .with_note(format!(
+            "tile `i` covers `[i, i + 1)`: a position of -0.25 tiles lies in tile -1, but truncates to tile 0, so tile 0 covers two tiles' worth of space (-1 < x < 1 in units of `{tile_text}`)"
+        ))
+        .with_fix(Fix {
+            message: "floor before the cast".into(),
+            applicability: Applicability::Safe,
+            edits,
+        })
+}

@@ -1,5 +1,8 @@
 use super::{Context, FixAvailability, Rule};
-use crate::diagnostic::{Diagnostic, Level};
+use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
+use crate::model::evidence::{Analysis, Extent, IndexUse, NormCoord};
+use crate::model::{BinOp, ExprId, ExprKind};
+use crate::source::{Language, Span};
 
 pub const RULE: Rule = Rule {
     id: "unclamped-texel-index",
@@ -9,4 +12,177 @@ pub const RULE: Rule = Rule {
     check,
 };
 
-fn check(_ctx: &Context, _out: &mut Vec<Diagnostic>) {}
+fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
+    for f in ctx.functions() {
+        let a = Analysis::new(f, ctx.source);
+        for id in f.ids() {
+            let ExprKind::Cast(inner) = a.kind(id) else {
+                continue;
+            };
+            if !f.exprs[id].ty.is_int() || f.exprs[*inner].ty.is_int() {
+                continue;
+            }
+            let Some(found) = scaled_coordinate(&a, *inner) else {
+                continue;
+            };
+            let uses = a.index_uses(id);
+            let Some(used) = uses.iter().find(|u| !u.clamped) else {
+                continue;
+            };
+            out.push(diagnostic(ctx, &a, id, &found, used));
+        }
+    }
+}
+
+struct Scaled {
+    /// The extent factor (`w as f32`).
+    extent_factor: ExprId,
+    extent: Extent,
+    coord: Label,
+}
+
+/// `u * w`, `(u * w).floor()`, `floor(u * w)`: a texture coordinate in
+/// `[0, 1]` scaled by a pixel extent, and nothing else.
+fn scaled_coordinate(a: &Analysis, id: ExprId) -> Option<Scaled> {
+    let mut id = a.unparen(id);
+    match a.kind(id) {
+        ExprKind::Method(recv, name, args) if name == "floor" && args.is_empty() => {
+            id = a.unparen(*recv)
+        }
+        ExprKind::Call(name, args) if name == "floor" && args.len() == 1 => id = a.unparen(args[0]),
+        _ => {}
+    }
+    if !matches!(a.kind(id), ExprKind::Binary(BinOp::Mul, ..)) || a.f.exprs[id].ty.is_int() {
+        return None;
+    }
+    let factors = a.factors(id);
+    if !factors.den.is_empty() || factors.num.len() != 2 {
+        return None;
+    }
+    let mut extent = None;
+    let mut coord = None;
+    for &n in &factors.num {
+        let (inner, minus_one) = a.split_minus_one(n);
+        if let Some(e) = a.extent(inner) {
+            if minus_one.is_some() || extent.is_some() {
+                return None;
+            }
+            extent = Some((n, e));
+        } else if a.index(n).is_some() {
+            return None;
+        } else {
+            match a.norm_coord(n)? {
+                NormCoord::Normalized(label) => coord = Some(label),
+                NormCoord::Wrapped => return None,
+            }
+        }
+    }
+    let (extent_factor, extent) = extent?;
+    Some(Scaled {
+        extent_factor,
+        extent,
+        coord: coord?,
+    })
+}
+
+fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled, used: &IndexUse) -> Diagnostic {
+    let extent_text = a.text(s.extent.expr);
+    let cast_text = a.text(id);
+    let message = format!("texel index `{cast_text}` is not clamped to `{extent_text} - 1`");
+    let mut d = Diagnostic::new(RULE.id, RULE.level, message, a.span(id))
+        .with_primary_label(format!("equals `{extent_text}` when the coordinate is 1.0"))
+        .with_label(s.coord.span, s.coord.message.clone())
+        .with_label(
+            a.span(s.extent_factor),
+            format!("scaled by the extent `{extent_text}` here"),
+        )
+        .with_label(used.label.span, used.label.message.clone())
+        .with_note(format!(
+            "for `{extent_text} = 1000`: a coordinate of 1.0 gives index 1000, one past the last pixel 999; clamp with `.min({extent_text} - 1)` (point sampling is `floor(u * w)` clamped to `w - 1`)"
+        ));
+    if let Some(fix) = fix(ctx, a, id, s) {
+        d = d.with_fix(fix);
+    }
+    d
+}
+
+/// `(u * w as f32) as usize` → `((u * w as f32) as usize).min(w as usize - 1)`;
+/// WGSL `u32(x)` → `min(u32(x), u32(w) - 1u)`.
+fn fix(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled) -> Option<Fix> {
+    let span = a.span(id);
+    let text = a.text(id);
+    let extent_text = a.text(s.extent.expr);
+    let edits = match ctx.language() {
+        Language::Rust => {
+            let target = text.rsplit(" as ").next()?.trim();
+            if !target.chars().all(|c| c.is_ascii_alphanumeric()) || !text.contains(" as ") {
+                return None;
+            }
+            let bound = if declared_as(a, s.extent.expr, target) {
+                format!("{extent_text} - 1")
+            } else {
+                format!("{} as {target} - 1", paren_if_needed(extent_text))
+            };
+            vec![
+                Edit {
+                    span: Span::new(span.start, span.start),
+                    replacement: "(".into(),
+                },
+                Edit {
+                    span: Span::new(span.end, span.end),
+                    replacement: format!(").min({bound})"),
+                },
+            ]
+        }
+        _ => {
+            let ctor = text.split('(').next()?.trim();
+            if ctor.is_empty() {
+                return None;
+            }
+            vec![
+                Edit {
+                    span: Span::new(span.start, span.start),
+                    replacement: "min(".into(),
+                },
+                Edit {
+                    span: Span::new(span.end, span.end),
+                    replacement: format!(", {ctor}({extent_text}) - 1)"),
+                },
+            ]
+        }
+    };
+    Some(Fix {
+        message: format!("clamp to `{extent_text} - 1`"),
+        applicability: Applicability::Unsafe,
+        edits,
+    })
+}
+
+fn paren_if_needed(text: &str) -> String {
+    if text
+        .chars()
+        .all(|c| c.is_alphanumeric() || matches!(c, '_' | '.' | '(' | ')'))
+    {
+        text.to_string()
+    } else {
+        format!("({text})")
+    }
+}
+
+/// Is the extent a binding declared with the cast's target type
+/// (`width: usize`)? Then `.min(width - 1)` needs no conversion.
+fn declared_as(a: &Analysis, extent: ExprId, target: &str) -> bool {
+    let ExprKind::Var(b) = a.kind(extent) else {
+        return false;
+    };
+    let binding = a.binding(*b);
+    if !binding.annotated {
+        return false;
+    }
+    let rest = &a.src.text[binding.span.end.min(a.src.text.len())..];
+    let rest = rest.trim_start().strip_prefix(':').map(str::trim_start);
+    rest.is_some_and(|r| {
+        r.strip_prefix(target)
+            .is_some_and(|after| !after.starts_with(|c: char| c.is_alphanumeric() || c == '_'))
+    })
+}
