@@ -51,10 +51,22 @@ fn tile_coordinate(a: &Analysis, value: ExprId) -> Option<Found> {
         return None;
     }
     let factors = a.factors(q);
-    let [num] = factors.num.as_slice() else {
+    let num: Vec<ExprId> = factors
+        .num
+        .iter()
+        .copied()
+        .filter(|&n| a.literal(n).is_none())
+        .collect();
+    let den: Vec<ExprId> = factors
+        .den
+        .iter()
+        .copied()
+        .filter(|&n| a.literal(n).is_none())
+        .collect();
+    let [num] = num.as_slice() else {
         return None;
     };
-    let [tile] = factors.den.as_slice() else {
+    let [tile] = den.as_slice() else {
         return None;
     };
     if !is_tile_size(a, *tile) {
@@ -164,6 +176,7 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
             }
             world_label(a, id, &binding.name)
         }
+        ExprKind::Index(base, i) if a.literal(*i).is_some() => can_be_negative(a, *base, depth + 1),
         ExprKind::Field(..) | ExprKind::Name(_) => {
             let text = a.text(id).to_string();
             let name = text.rsplit(['.', ':']).find(|s| !s.is_empty())?.to_string();
