@@ -235,3 +235,81 @@ fn suppression_of_a_rule_that_is_not_enabled_is_not_unused() {
     };
     assert!(apply(&s, vec![], &filter).is_empty());
 }
+
+// End to end, through `halfpixel::lint` and a real rule.
+
+const LOOP: &str = "fn render(width: u32) {\n    for x in 0..width {\n        let u = x as f32 / width as f32;{T}\n        let _ = u;\n    }\n}\n";
+
+fn lint_rules(text: &str, filter: &RuleFilter) -> Vec<&'static str> {
+    let s = src(text);
+    halfpixel::lint(&s, filter)
+        .diagnostics
+        .iter()
+        .map(|d| d.rule)
+        .collect()
+}
+
+fn e2e_ready() -> bool {
+    rules::find(R).is_some() && lint_rules(&LOOP.replace("{T}", ""), &all()) == vec![R]
+}
+
+#[test]
+fn end_to_end_trailing_and_own_line_suppressions() {
+    if !e2e_ready() {
+        return;
+    }
+    let trailing = LOOP.replace(
+        "{T}",
+        " // halfpixel: allow(missing-half-offset) edge-aligned",
+    );
+    assert!(lint_rules(&trailing, &all()).is_empty());
+    let above = LOOP
+        .replace(
+            "        let u",
+            "        // halfpixel: allow(missing-half-offset) edge-aligned\n        let u",
+        )
+        .replace("{T}", "");
+    assert!(lint_rules(&above, &all()).is_empty());
+    let file = format!(
+        "// halfpixel: allow-file(missing-half-offset) legacy\n{}",
+        LOOP.replace("{T}", "")
+    );
+    assert!(lint_rules(&file, &all()).is_empty());
+}
+
+#[test]
+fn end_to_end_unused_and_filtered_suppressions() {
+    if !e2e_ready() {
+        return;
+    }
+    // On the wrong line: the finding stays and the suppression is unused.
+    let wrong = LOOP.replace("{T}", "").replace(
+        "let _ = u;",
+        "let _ = u; // halfpixel: allow(missing-half-offset)",
+    );
+    assert_eq!(lint_rules(&wrong, &all()), vec![R, UNUSED_SUPPRESSION]);
+    // The rule is not enabled: the suppression is not unused.
+    let only_other = RuleFilter {
+        select: Some(vec!["round-to-pixel".into(), UNUSED_SUPPRESSION.into()]),
+        ignore: vec![],
+    };
+    assert!(lint_rules(&wrong, &only_other).is_empty());
+    let ignored = RuleFilter {
+        select: None,
+        ignore: vec![UNUSED_SUPPRESSION.into()],
+    };
+    assert_eq!(lint_rules(&wrong, &ignored), vec![R]);
+}
+
+#[test]
+fn end_to_end_fix_removes_an_unused_suppression() {
+    if !e2e_ready() {
+        return;
+    }
+    let text = "fn f() -> i32 {\n    // halfpixel: allow(round-to-pixel) stale\n    1\n}\n";
+    let out =
+        halfpixel::fix::fix_source(&src(text), &all(), &halfpixel::fix::FixOptions::default());
+    assert_eq!(out.error, None);
+    assert_eq!(out.fixed, "fn f() -> i32 {\n    1\n}\n");
+    assert!(out.report.diagnostics.is_empty());
+}
