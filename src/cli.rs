@@ -273,6 +273,7 @@ pub fn run_check(args: &CheckArgs, paths: &[PathBuf], out: &mut dyn Write) -> i3
         exclude: args.exclude.clone(),
         fix,
         unsafe_fixes: args.unsafe_fixes,
+        slow_file_warning: Some(std::time::Duration::from_secs(20)),
     };
     let run = match driver::check_paths(paths, &opts) {
         Ok(r) => r,

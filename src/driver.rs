@@ -18,9 +18,11 @@
 //!   set to a file name makes the driver panic on files of that name.
 
 use std::cell::{Cell, RefCell};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
-use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, Once};
+use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
@@ -60,6 +62,9 @@ pub struct CheckOptions {
     pub exclude: Vec<String>,
     pub fix: FixMode,
     pub unsafe_fixes: bool,
+    /// Print a warning on stderr when one file takes longer than this
+    /// (a hung front end otherwise looks like a hung run).
+    pub slow_file_warning: Option<Duration>,
 }
 
 /// How one file went.
@@ -316,20 +321,58 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
 pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> {
     install_panic_hook();
     let panic_on = std::env::var_os(TEST_PANIC_ENV);
+    let in_flight: Mutex<HashMap<usize, (Instant, bool)>> = Mutex::new(HashMap::new());
     let work = || {
         files
             .par_iter()
-            .map(|f| check_file(f, opts, panic_on.as_deref()))
+            .enumerate()
+            .map(|(i, f)| {
+                if opts.slow_file_warning.is_some() {
+                    lock(&in_flight).insert(i, (Instant::now(), false));
+                }
+                let r = check_file(f, opts, panic_on.as_deref());
+                if opts.slow_file_warning.is_some() {
+                    lock(&in_flight).remove(&i);
+                }
+                r
+            })
             .collect()
     };
-    match rayon::ThreadPoolBuilder::new()
-        .stack_size(STACK_SIZE)
-        .thread_name(|i| format!("halfpixel-lint-{i}"))
-        .build()
-    {
-        Ok(pool) => pool.install(work),
-        Err(_) => work(),
-    }
+    let done = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        if let Some(after) = opts.slow_file_warning {
+            let (done, in_flight) = (&done, &in_flight);
+            scope.spawn(move || {
+                while !done.load(Ordering::Relaxed) {
+                    std::thread::sleep(Duration::from_millis(200));
+                    for (i, (start, warned)) in lock(in_flight).iter_mut() {
+                        if !*warned && start.elapsed() >= after {
+                            *warned = true;
+                            eprintln!(
+                                "warning: still linting {} after {} s",
+                                crate::emit::display_path(&files[*i].path),
+                                after.as_secs()
+                            );
+                        }
+                    }
+                }
+            });
+        }
+        let results = match rayon::ThreadPoolBuilder::new()
+            .stack_size(STACK_SIZE)
+            .thread_name(|i| format!("halfpixel-lint-{i}"))
+            .build()
+        {
+            Ok(pool) => pool.install(work),
+            Err(_) => work(),
+        };
+        done.store(true, Ordering::Relaxed);
+        results
+    })
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 fn check_file(
