@@ -697,8 +697,8 @@ pub fn words(name: &str) -> Vec<String> {
 /// Words that say "this is a pixel extent", and the axis they name.
 fn extent_word_axis(word: &str) -> Option<Axis> {
     match word {
-        "width" | "w" | "nx" | "cols" | "columns" | "xres" => Some(Axis::X),
-        "height" | "h" | "ny" | "rows" | "yres" => Some(Axis::Y),
+        "width" | "w" | "nx" | "xres" => Some(Axis::X),
+        "height" | "h" | "ny" | "yres" => Some(Axis::Y),
         "size" | "dims" | "dimensions" | "dim" | "resolution" | "res" | "extent" => Some(Axis::Any),
         _ => None,
     }
@@ -973,7 +973,7 @@ impl<'a> Analysis<'a> {
     /// Generic extents (`size`, `dims`) need an index that is plainly a pixel
     /// coordinate, so that `i / size` over a lookup table stays silent.
     fn grid_plausible(&self, index: &Index, extent: &Extent) -> bool {
-        if extent.axis != Axis::Any || index.width > 1 || index.axis != Axis::Any {
+        if extent.axis != Axis::Any || index.width > 1 {
             return true;
         }
         let text = self.text(self.strip(index.expr));
