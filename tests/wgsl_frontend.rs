@@ -1,6 +1,7 @@
 use halfpixel::frontend::wgsl;
 use halfpixel::model::{ExprKind, Function, Origin};
 use halfpixel::source::{Language, SourceFile};
+use std::collections::BTreeMap;
 
 fn dump(f: &Function, text: &str) -> String {
     let mut s = format!("fn {} {:?}\n", f.name, f.stage);
@@ -52,4 +53,59 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     println!("{:?}", l.problems);
     let _ = (ExprKind::Var(0), Origin::Param);
+}
+
+/// Corpus statistics (not a unit test): `cargo test --test wgsl_frontend
+/// corpus -- --ignored --nocapture` after `make-corpus.sh`.
+#[test]
+#[ignore]
+fn corpus_statistics() {
+    let root = std::env::var("HALFPIXEL_CORPUS").unwrap_or("/tmp/halfpixel-corpus".into());
+    let lib = wgsl::ShaderLibrary::from_paths(&[&root]);
+    let mut files: Vec<_> = walkdir::WalkDir::new(&root)
+        .into_iter()
+        .flatten()
+        .filter(|e| {
+            matches!(
+                e.path().extension().and_then(|x| x.to_str()),
+                Some("wgsl" | "wesl")
+            )
+        })
+        .map(|e| e.path().to_path_buf())
+        .collect();
+    files.sort();
+    let (mut ok, mut skipped, mut fns) = (0, 0, 0);
+    let mut reasons: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for p in &files {
+        let text = std::fs::read_to_string(p).unwrap();
+        let src = SourceFile::new(p, Language::Wgsl, text);
+        let l = wgsl::lower_with_library(&src, &lib);
+        if l.analysed {
+            ok += 1;
+            fns += l.model.functions.len();
+        } else {
+            skipped += 1;
+            let msg = l
+                .problems
+                .first()
+                .map(|p| p.message.clone())
+                .unwrap_or_default();
+            println!("skipped {}: {msg}", p.display());
+            let key: String = msg
+                .split(" at ")
+                .next()
+                .unwrap_or("")
+                .chars()
+                .take(60)
+                .collect();
+            reasons
+                .entry(key)
+                .or_default()
+                .push(p.display().to_string());
+        }
+    }
+    for (r, v) in &reasons {
+        println!("{:4} {r}", v.len());
+    }
+    println!("wgsl: {ok} analysed, {skipped} skipped ({fns} functions)");
 }

@@ -1,0 +1,641 @@
+//! Resolving naga_oil `#import`s against a [`ShaderLibrary`].
+//!
+//! The user's file keeps its bytes: its qualified paths `a::b::c` become the
+//! same-length identifiers `a__b__c`. Every imported item it needs
+//! (transitively) is appended *after* the file's text, renamed to a
+//! canonical `module__path__item` (vello-style includes of a file without
+//! `#define_import_path` keep plain names), plus an `alias`/`const`/copy
+//! under the name the user's file writes. Spans below the file's length are
+//! the user's; functions from the appended part are not lowered.
+
+use std::collections::{HashMap, HashSet, VecDeque};
+use std::path::{Path, PathBuf};
+
+use super::preprocess::{preprocess, Import, Preprocessed};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ItemKind {
+    Fn,
+    Struct,
+    Const,
+    Var,
+    Override,
+    Alias,
+}
+
+#[derive(Clone, Debug)]
+struct Item {
+    name: String,
+    kind: ItemKind,
+    start: usize,
+    end: usize,
+}
+
+#[derive(Clone, Debug)]
+struct LibModule {
+    path: PathBuf,
+    pre: Preprocessed,
+    items: Vec<Item>,
+    /// A file without `#define_import_path`, imported by its file stem
+    /// (vello's `#import config`): a textual include with plain names.
+    include: bool,
+}
+
+/// Every shader module of a tree, by `#define_import_path` (and, for files
+/// without one, by file stem), for resolving `#import`s.
+#[derive(Clone, Debug, Default)]
+pub struct ShaderLibrary {
+    modules: HashMap<String, LibModule>,
+    by_stem: HashMap<String, Vec<String>>,
+}
+
+impl ShaderLibrary {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one `.wgsl`/`.wesl` file.
+    pub fn add(&mut self, path: impl Into<PathBuf>, text: &str) {
+        let path = path.into();
+        let pre = preprocess(text);
+        let items = scan_items(&pre.text);
+        let (key, include) = match &pre.import_path {
+            Some(p) => (p.clone(), false),
+            None => (format!("file:{}", path.display()), true),
+        };
+        if include {
+            if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
+                self.by_stem
+                    .entry(stem.to_string())
+                    .or_default()
+                    .push(key.clone());
+            }
+        }
+        self.modules.entry(key).or_insert(LibModule {
+            path,
+            pre,
+            items,
+            include,
+        });
+    }
+
+    /// Reads every `.wgsl`/`.wesl` file under `roots` (unreadable files are
+    /// skipped; the linter reports them on its own).
+    pub fn from_paths<P: AsRef<Path>>(roots: &[P]) -> Self {
+        let mut lib = Self::new();
+        for root in roots {
+            for entry in walkdir::WalkDir::new(root)
+                .into_iter()
+                .filter_entry(|e| {
+                    let n = e.file_name().to_string_lossy();
+                    e.depth() == 0 || (!n.starts_with('.') && n != "target")
+                })
+                .flatten()
+            {
+                let p = entry.path();
+                let ext = p.extension().and_then(|e| e.to_str());
+                if entry.file_type().is_file() && matches!(ext, Some("wgsl" | "wesl")) {
+                    if let Ok(text) = std::fs::read_to_string(p) {
+                        lib.add(p, &text);
+                    }
+                }
+            }
+        }
+        lib
+    }
+
+    pub fn len(&self) -> usize {
+        self.modules.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.modules.is_empty()
+    }
+
+    /// The include module for `#import stem` from `from`: the candidate
+    /// nearest to the importing file.
+    fn include_for(&self, stem: &str, from: &Path) -> Option<&str> {
+        let keys = self.by_stem.get(stem)?;
+        keys.iter()
+            .max_by_key(|k| {
+                let p = &self.modules[k.as_str()].path;
+                p.ancestors()
+                    .skip(1)
+                    .position(|a| from.starts_with(a))
+                    .map_or(0, |i| 1000 - i)
+            })
+            .map(String::as_str)
+    }
+}
+
+// ------------------------------------------------------------------ tokens
+
+#[derive(Clone, Debug)]
+enum Tok {
+    /// An identifier or a `a::b::c` path.
+    Path(Vec<String>),
+    Punct(u8),
+    Other,
+}
+
+#[derive(Clone, Debug)]
+struct Token {
+    start: usize,
+    end: usize,
+    tok: Tok,
+}
+
+fn is_ident_start(b: u8) -> bool {
+    b.is_ascii_alphabetic() || b == b'_'
+}
+
+fn is_ident(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+fn tokens(text: &str) -> Vec<Token> {
+    let s = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < s.len() {
+        let b = s[i];
+        if b.is_ascii_whitespace() {
+            i += 1;
+        } else if s[i..].starts_with(b"//") {
+            while i < s.len() && s[i] != b'\n' {
+                i += 1;
+            }
+        } else if s[i..].starts_with(b"/*") {
+            let mut depth = 0;
+            while i < s.len() {
+                if s[i..].starts_with(b"/*") {
+                    depth += 1;
+                    i += 2;
+                } else if s[i..].starts_with(b"*/") {
+                    depth -= 1;
+                    i += 2;
+                    if depth == 0 {
+                        break;
+                    }
+                } else {
+                    i += 1;
+                }
+            }
+        } else if is_ident_start(b) {
+            let start = i;
+            let mut segs = Vec::new();
+            loop {
+                let seg_start = i;
+                while i < s.len() && is_ident(s[i]) {
+                    i += 1;
+                }
+                segs.push(text[seg_start..i].to_string());
+                if s[i..].starts_with(b"::") && i + 2 < s.len() && is_ident_start(s[i + 2]) {
+                    i += 2;
+                } else {
+                    break;
+                }
+            }
+            out.push(Token {
+                start,
+                end: i,
+                tok: Tok::Path(segs),
+            });
+        } else if b.is_ascii_digit() {
+            let start = i;
+            while i < s.len() && (is_ident(s[i]) || s[i] == b'.') {
+                i += 1;
+            }
+            out.push(Token {
+                start,
+                end: i,
+                tok: Tok::Other,
+            });
+        } else {
+            out.push(Token {
+                start: i,
+                end: i + 1,
+                tok: Tok::Punct(b),
+            });
+            i += 1;
+        }
+    }
+    out
+}
+
+fn is_punct(t: Option<&Token>, c: u8) -> bool {
+    matches!(t, Some(Token { tok: Tok::Punct(p), .. }) if *p == c)
+}
+
+fn kw(t: &Token) -> Option<ItemKind> {
+    match &t.tok {
+        Tok::Path(s) if s.len() == 1 => match s[0].as_str() {
+            "fn" => Some(ItemKind::Fn),
+            "struct" => Some(ItemKind::Struct),
+            "const" => Some(ItemKind::Const),
+            "var" => Some(ItemKind::Var),
+            "override" => Some(ItemKind::Override),
+            "alias" => Some(ItemKind::Alias),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// Module-scope declarations of a preprocessed text.
+fn scan_items(text: &str) -> Vec<Item> {
+    let toks = tokens(text);
+    let mut items = Vec::new();
+    let mut i = 0;
+    let mut attr_start: Option<usize> = None;
+    while i < toks.len() {
+        let t = &toks[i];
+        if is_punct(Some(t), b'@') {
+            attr_start.get_or_insert(t.start);
+            // skip the attribute's name and arguments
+            i += 2;
+            if is_punct(toks.get(i), b'(') {
+                let mut depth = 0;
+                while i < toks.len() {
+                    if is_punct(toks.get(i), b'(') {
+                        depth += 1;
+                    } else if is_punct(toks.get(i), b')') {
+                        depth -= 1;
+                        if depth == 0 {
+                            i += 1;
+                            break;
+                        }
+                    }
+                    i += 1;
+                }
+            }
+            continue;
+        }
+        let Some(kind) = kw(t) else {
+            attr_start = None;
+            i += 1;
+            continue;
+        };
+        let start = attr_start.take().unwrap_or(t.start);
+        i += 1;
+        if kind == ItemKind::Var && is_punct(toks.get(i), b'<') {
+            while i < toks.len() && !is_punct(toks.get(i), b'>') {
+                i += 1;
+            }
+            i += 1;
+        }
+        let name = match toks.get(i).map(|t| &t.tok) {
+            Some(Tok::Path(s)) => s.join("::"),
+            _ => continue,
+        };
+        // the end: `}` of the body for fn/struct, else `;`
+        let mut depth = 0i32;
+        let mut end = text.len();
+        while i < toks.len() {
+            match toks[i].tok {
+                Tok::Punct(b'{') => depth += 1,
+                Tok::Punct(b'}') => {
+                    depth -= 1;
+                    if depth == 0 && matches!(kind, ItemKind::Fn | ItemKind::Struct) {
+                        end = toks[i].end;
+                        i += 1;
+                        break;
+                    }
+                }
+                Tok::Punct(b';')
+                    if depth == 0 && !matches!(kind, ItemKind::Fn | ItemKind::Struct) =>
+                {
+                    end = toks[i].end;
+                    i += 1;
+                    break;
+                }
+                _ => {}
+            }
+            i += 1;
+        }
+        items.push(Item {
+            name,
+            kind,
+            start,
+            end,
+        });
+    }
+    items
+}
+
+// ------------------------------------------------------------------ scopes
+
+/// What names mean in one file.
+#[derive(Default)]
+struct Scope {
+    /// `None` for the user's file (its items keep their names).
+    own: Option<String>,
+    own_items: HashSet<String>,
+    modules: HashMap<String, String>,
+    items: HashMap<String, (String, String)>,
+    includes: Vec<String>,
+    unresolved: Vec<String>,
+}
+
+fn canon(lib: &ShaderLibrary, key: &str, item: &str) -> String {
+    if lib.modules.get(key).is_some_and(|m| m.include) {
+        return item.to_string();
+    }
+    let m: String = key
+        .replace("::", "__")
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("{m}__{item}")
+}
+
+impl Scope {
+    fn new(
+        lib: &ShaderLibrary,
+        own: Option<&str>,
+        imports: &[Import],
+        from: &Path,
+        own_items: HashSet<String>,
+    ) -> Scope {
+        let mut s = Scope {
+            own: own.map(str::to_string),
+            own_items,
+            ..Scope::default()
+        };
+        for imp in imports {
+            let full = imp.path.join("::");
+            let last = imp.path.last().cloned().unwrap_or_default();
+            let name = imp.alias.clone().unwrap_or(last.clone());
+            if lib.modules.contains_key(&full) {
+                s.modules.insert(name, full);
+                continue;
+            }
+            if imp.path.len() == 1 {
+                if let Some(k) = lib.include_for(&full, from) {
+                    s.includes.push(k.to_string());
+                    continue;
+                }
+            }
+            if imp.path.len() >= 2 {
+                let prefix = imp.path[..imp.path.len() - 1].join("::");
+                if lib
+                    .modules
+                    .get(&prefix)
+                    .is_some_and(|m| m.items.iter().any(|i| i.name == last))
+                {
+                    s.items.insert(name, (prefix, last));
+                    continue;
+                }
+            }
+            s.unresolved.push(full);
+        }
+        s
+    }
+
+    fn has(lib: &ShaderLibrary, key: &str, item: &str) -> bool {
+        lib.modules
+            .get(key)
+            .is_some_and(|m| m.items.iter().any(|i| i.name == item))
+    }
+
+    fn resolve(&self, lib: &ShaderLibrary, segs: &[String]) -> Option<(String, String)> {
+        let item = segs.last()?.clone();
+        if segs.len() == 1 {
+            if self.own_items.contains(&item) {
+                return self.own.clone().map(|k| (k, item));
+            }
+            if let Some(r) = self.items.get(&item) {
+                return Some(r.clone());
+            }
+            for k in &self.includes {
+                if Self::has(lib, k, &item) {
+                    return Some((k.clone(), item));
+                }
+            }
+            return None;
+        }
+        let prefix = segs[..segs.len() - 1].join("::");
+        if Self::has(lib, &prefix, &item) {
+            return Some((prefix, item));
+        }
+        if let Some(base) = self.modules.get(&segs[0]) {
+            let mut key = base.clone();
+            for s in &segs[1..segs.len() - 1] {
+                key = format!("{key}::{s}");
+            }
+            if Self::has(lib, &key, &item) {
+                return Some((key, item));
+            }
+        }
+        None
+    }
+}
+
+/// Identifier uses that name things (not fields, attribute names, struct
+/// member declarations or builtin attribute arguments).
+fn name_uses(toks: &[Token]) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut brace = 0i32;
+    let mut struct_body: Option<i32> = None;
+    let mut pending_struct = false;
+    let mut skip_parens_from: Option<usize> = None;
+    for (i, t) in toks.iter().enumerate() {
+        match &t.tok {
+            Tok::Punct(b'{') => {
+                brace += 1;
+                if pending_struct {
+                    struct_body = Some(brace);
+                    pending_struct = false;
+                }
+            }
+            Tok::Punct(b'}') => {
+                if struct_body == Some(brace) {
+                    struct_body = None;
+                }
+                brace -= 1;
+            }
+            Tok::Punct(b')') => skip_parens_from = None,
+            Tok::Path(segs) => {
+                if segs.len() == 1 && segs[0] == "struct" {
+                    pending_struct = true;
+                }
+                let prev = i.checked_sub(1).map(|p| &toks[p]);
+                if is_punct(prev, b'.') {
+                    continue;
+                }
+                if is_punct(prev, b'@') {
+                    if matches!(segs[0].as_str(), "builtin" | "interpolate" | "diagnostic") {
+                        skip_parens_from = Some(i);
+                    }
+                    continue;
+                }
+                if skip_parens_from.is_some() {
+                    continue;
+                }
+                if struct_body == Some(brace) && is_punct(toks.get(i + 1), b':') {
+                    continue;
+                }
+                out.push(i);
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The result of composing a file with its imports.
+pub struct Composed {
+    /// The file's preprocessed text (same length as the file) followed by
+    /// the imported declarations.
+    pub text: String,
+    /// Length of the user's part.
+    pub limit: usize,
+    /// `(range in text, module key, item)` of appended declarations.
+    pub appended: Vec<(std::ops::Range<usize>, String, String)>,
+    /// Imports that name no module or item of the library.
+    pub unresolved: Vec<String>,
+    pub dialect: bool,
+}
+
+/// Composes `source` (at `path`) with the items it imports from `lib`.
+pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
+    let pre = preprocess(source);
+    let root_items: HashSet<String> = scan_items(&pre.text).into_iter().map(|i| i.name).collect();
+    let scope = Scope::new(lib, None, &pre.imports, path, root_items);
+    let toks = tokens(&pre.text);
+    let mut text = pre.text.clone();
+    let mut queue: VecDeque<(String, String)> = VecDeque::new();
+    let mut seen: HashSet<(String, String)> = HashSet::new();
+    let mut root_names: Vec<(String, String, String)> = Vec::new();
+    let mut unresolved = scope.unresolved.clone();
+    for i in name_uses(&toks) {
+        let Tok::Path(segs) = &toks[i].tok else {
+            continue;
+        };
+        if segs.len() > 1 {
+            // `a::b::c` → `a__b__c`, same length
+            let t = &toks[i];
+            let replaced = text[t.start..t.end].replace("::", "__");
+            text.replace_range(t.start..t.end, &replaced);
+        }
+        if segs.len() == 1 && scope.own_items.contains(&segs[0]) {
+            continue;
+        }
+        match scope.resolve(lib, segs) {
+            Some((k, item)) => {
+                let n = segs.join("__");
+                if seen.insert((k.clone(), item.clone())) {
+                    queue.push_back((k.clone(), item.clone()));
+                }
+                root_names.push((n, k, item));
+            }
+            None if segs.len() > 1 => unresolved.push(segs.join("::")),
+            None => {}
+        }
+    }
+    let limit = text.len();
+    text.push('\n');
+    let mut appended = Vec::new();
+    let mut scopes: HashMap<String, Scope> = HashMap::new();
+    let mut rewritten: HashMap<(String, String), String> = HashMap::new();
+    while let Some((key, item)) = queue.pop_front() {
+        let Some(m) = lib.modules.get(&key) else {
+            continue;
+        };
+        let scope = scopes.entry(key.clone()).or_insert_with(|| {
+            let own: HashSet<String> = m.items.iter().map(|i| i.name.clone()).collect();
+            Scope::new(lib, Some(&key), &m.pre.imports, &m.path, own)
+        });
+        let Some(it) = m.items.iter().find(|i| i.name == item) else {
+            continue;
+        };
+        let slice = &m.pre.text[it.start..it.end];
+        let toks = tokens(slice);
+        let mut out = String::with_capacity(slice.len() + 64);
+        let mut last = 0;
+        for i in name_uses(&toks) {
+            let Tok::Path(segs) = &toks[i].tok else {
+                continue;
+            };
+            let t = &toks[i];
+            let new = match scope.resolve(lib, segs) {
+                Some((k, name)) => {
+                    let c = canon(lib, &k, &name);
+                    if seen.insert((k.clone(), name.clone())) {
+                        queue.push_back((k, name));
+                    }
+                    c
+                }
+                None if segs.len() > 1 => segs.join("__"),
+                None => continue,
+            };
+            out.push_str(&slice[last..t.start]);
+            out.push_str(&new);
+            last = t.end;
+        }
+        out.push_str(&slice[last..]);
+        let start = text.len();
+        text.push_str(&out);
+        text.push('\n');
+        appended.push((start..text.len(), key.clone(), item.clone()));
+        rewritten.insert((key, item), out);
+    }
+    // The names the user's file writes for imported items.
+    let mut declared: HashSet<String> = HashSet::new();
+    for (n, k, item) in root_names {
+        let c = canon(lib, &k, &item);
+        if n == c || !declared.insert(n.clone()) {
+            continue;
+        }
+        let Some(kind) = lib.modules[&k]
+            .items
+            .iter()
+            .find(|i| i.name == item)
+            .map(|i| i.kind)
+        else {
+            continue;
+        };
+        let decl = match kind {
+            ItemKind::Struct | ItemKind::Alias => format!("alias {n} = {c};"),
+            ItemKind::Const => format!("const {n} = {c};"),
+            ItemKind::Fn | ItemKind::Var | ItemKind::Override => {
+                let Some(body) = rewritten.get(&(k.clone(), item.clone())) else {
+                    continue;
+                };
+                replace_decl_name(body, &c, &n)
+            }
+        };
+        let start = text.len();
+        text.push_str(&decl);
+        text.push('\n');
+        appended.push((start..text.len(), k, item));
+    }
+    Composed {
+        text,
+        limit,
+        appended,
+        unresolved,
+        dialect: pre.dialect,
+    }
+}
+
+/// Renames the first whole-word `from` in `body` to `to`.
+fn replace_decl_name(body: &str, from: &str, to: &str) -> String {
+    let b = body.as_bytes();
+    let mut at = 0;
+    while let Some(p) = body[at..].find(from) {
+        let s = at + p;
+        let e = s + from.len();
+        if (s == 0 || !is_ident(b[s - 1])) && (e >= b.len() || !is_ident(b[e])) {
+            return format!("{}{}{}", &body[..s], to, &body[e..]);
+        }
+        at = e;
+    }
+    body.to_string()
+}

@@ -1,0 +1,343 @@
+//! Offset-preserving preprocessing of the naga_oil (Bevy) dialect.
+//!
+//! The output has exactly the byte length and line structure of the input,
+//! so every span naga reports on it is a span of the user's file:
+//!
+//! - directive lines (`#import`, `#define_import_path`, `#ifdef`, `#ifndef`,
+//!   `#if`, `#else`, `#else ifdef`, `#elif`, `#endif`, `#define`, …) are
+//!   replaced by spaces (line breaks are kept);
+//! - of each conditional, the branch that holds when **no shader defs are
+//!   set** (only the file's own `#define`s) is kept, the others are blanked:
+//!   `#ifdef X` is false, `#ifndef X` true, `#if X == 3` false, so the
+//!   `#else` branch is linted;
+//! - `#{NAME}` substitutions become the number `1`, right-aligned in the
+//!   same width (`#{N}u` → `   1u`);
+//! - `#import` directives are parsed into [`Import`]s for the resolver.
+
+use std::collections::HashMap;
+
+/// One imported path: `#import a::b::{c, d as e}` gives `a::b::c` and
+/// `a::b::d as e`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Import {
+    pub path: Vec<String>,
+    pub alias: Option<String>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Preprocessed {
+    /// Same length as the input; directives and inactive branches blanked.
+    pub text: String,
+    /// `#define_import_path`, when the file declares one.
+    pub import_path: Option<String>,
+    pub imports: Vec<Import>,
+    /// Whether any naga_oil directive was seen.
+    pub dialect: bool,
+}
+
+struct Frame {
+    /// The enclosing region is active.
+    outer: bool,
+    /// A branch of this conditional was already taken.
+    taken: bool,
+    /// The current branch is active.
+    active: bool,
+}
+
+fn blank(line: &str, out: &mut String) {
+    for c in line.chars() {
+        if c == '\n' || c == '\r' {
+            out.push(c);
+        } else {
+            for _ in 0..c.len_utf8() {
+                out.push(' ');
+            }
+        }
+    }
+}
+
+/// Replaces `#{NAME}` with a right-aligned `1`.
+fn substitute(line: &str, out: &mut String) {
+    let mut rest = line;
+    while let Some(i) = rest.find("#{") {
+        let Some(j) = rest[i..].find('}') else {
+            break;
+        };
+        out.push_str(&rest[..i]);
+        let width = j + 1;
+        for _ in 0..width - 1 {
+            out.push(' ');
+        }
+        out.push('1');
+        rest = &rest[i + width..];
+    }
+    out.push_str(rest);
+}
+
+fn eval_if(expr: &str, defs: &HashMap<String, String>) -> bool {
+    let expr = expr.split("//").next().unwrap_or("").trim();
+    let parts: Vec<&str> = expr.split_whitespace().collect();
+    match parts.as_slice() {
+        [name] => defs.get(*name).is_some_and(|v| v != "false" && v != "0"),
+        [name, op, value] => {
+            let Some(have) = defs.get(*name) else {
+                return false;
+            };
+            let ord = match (have.parse::<i64>(), value.parse::<i64>()) {
+                (Ok(a), Ok(b)) => a.cmp(&b),
+                _ => have.as_str().cmp(value),
+            };
+            match *op {
+                "==" => ord.is_eq(),
+                "!=" => ord.is_ne(),
+                "<" => ord.is_lt(),
+                "<=" => ord.is_le(),
+                ">" => ord.is_gt(),
+                ">=" => ord.is_ge(),
+                _ => false,
+            }
+        }
+        _ => false,
+    }
+}
+
+fn first_word(s: &str) -> &str {
+    s.split(|c: char| c.is_whitespace() || c == '/')
+        .next()
+        .unwrap_or("")
+}
+
+/// Parses the text after `#import` (possibly several lines).
+pub fn parse_imports(text: &str) -> Vec<Import> {
+    let cleaned: String = text
+        .lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let mut out = Vec::new();
+    let mut p = ImportParser {
+        s: cleaned.as_bytes(),
+        i: 0,
+    };
+    p.list(&mut Vec::new(), &mut out, false);
+    out
+}
+
+struct ImportParser<'a> {
+    s: &'a [u8],
+    i: usize,
+}
+
+impl ImportParser<'_> {
+    fn ws(&mut self) {
+        while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
+            self.i += 1;
+        }
+    }
+
+    fn ident(&mut self) -> Option<String> {
+        self.ws();
+        let start = self.i;
+        if self.i < self.s.len() && self.s[self.i] == b'"' {
+            self.i += 1;
+            while self.i < self.s.len() && self.s[self.i] != b'"' {
+                self.i += 1;
+            }
+            self.i = (self.i + 1).min(self.s.len());
+        } else {
+            while self.i < self.s.len()
+                && (self.s[self.i].is_ascii_alphanumeric() || self.s[self.i] == b'_')
+            {
+                self.i += 1;
+            }
+        }
+        (self.i > start).then(|| String::from_utf8_lossy(&self.s[start..self.i]).into_owned())
+    }
+
+    /// `item (, item)*`, inside braces when `braced`.
+    fn list(&mut self, prefix: &mut Vec<String>, out: &mut Vec<Import>, braced: bool) {
+        loop {
+            self.ws();
+            if self.i >= self.s.len() {
+                return;
+            }
+            if braced && self.s[self.i] == b'}' {
+                self.i += 1;
+                return;
+            }
+            let before = self.i;
+            self.item(prefix, out);
+            self.ws();
+            if self.i < self.s.len() && self.s[self.i] == b',' {
+                self.i += 1;
+            } else if self.i == before {
+                self.i += 1;
+            }
+        }
+    }
+
+    fn item(&mut self, prefix: &mut Vec<String>, out: &mut Vec<Import>) {
+        let depth = prefix.len();
+        loop {
+            self.ws();
+            if self.i < self.s.len() && self.s[self.i] == b'{' {
+                self.i += 1;
+                self.list(prefix, out, true);
+                prefix.truncate(depth);
+                return;
+            }
+            let Some(seg) = self.ident() else {
+                prefix.truncate(depth);
+                return;
+            };
+            prefix.push(seg);
+            if self.s[self.i..].starts_with(b"::") {
+                self.i += 2;
+                continue;
+            }
+            break;
+        }
+        self.ws();
+        let mut alias = None;
+        if self.s[self.i..].starts_with(b"as") {
+            self.i += 2;
+            alias = self.ident();
+        }
+        out.push(Import {
+            path: prefix.clone(),
+            alias,
+        });
+        prefix.truncate(depth);
+    }
+}
+
+pub fn preprocess(src: &str) -> Preprocessed {
+    let mut out = String::with_capacity(src.len());
+    let mut defs: HashMap<String, String> = HashMap::new();
+    let mut stack: Vec<Frame> = Vec::new();
+    let mut imports = Vec::new();
+    let mut import_path = None;
+    let mut dialect = false;
+    let mut lines = src.split_inclusive('\n');
+    while let Some(line) = lines.next() {
+        let active = stack.last().is_none_or(|f| f.active);
+        let t = line.trim_start();
+        let Some(directive) = t.strip_prefix('#').filter(|d| !d.starts_with('{')) else {
+            if active {
+                substitute(line, &mut out);
+            } else {
+                blank(line, &mut out);
+            }
+            continue;
+        };
+        dialect = true;
+        blank(line, &mut out);
+        let word = first_word(directive);
+        let rest = directive[word.len()..].trim();
+        match word {
+            "ifdef" | "ifndef" | "if" => {
+                let cond = match word {
+                    "ifdef" => defs.contains_key(first_word(rest)),
+                    "ifndef" => !defs.contains_key(first_word(rest)),
+                    _ => eval_if(rest, &defs),
+                };
+                stack.push(Frame {
+                    outer: active,
+                    taken: cond,
+                    active: active && cond,
+                });
+            }
+            "else" | "elif" => {
+                if let Some(f) = stack.last_mut() {
+                    let (kind, arg) = if word == "elif" {
+                        ("if", rest)
+                    } else {
+                        let k = first_word(rest);
+                        (k, rest[k.len()..].trim())
+                    };
+                    let cond = match kind {
+                        "ifdef" => defs.contains_key(first_word(arg)),
+                        "ifndef" => !defs.contains_key(first_word(arg)),
+                        "if" => eval_if(arg, &defs),
+                        _ => true,
+                    };
+                    let now = !f.taken && cond;
+                    f.active = f.outer && now;
+                    f.taken |= now;
+                }
+            }
+            "endif" => {
+                stack.pop();
+            }
+            "define" if active => {
+                let name = first_word(rest).to_string();
+                let value = rest[name.len()..].trim();
+                let value = value.split("//").next().unwrap_or("").trim();
+                defs.insert(
+                    name,
+                    if value.is_empty() { "true" } else { value }.to_string(),
+                );
+            }
+            "define_import_path" if active => {
+                let p = rest.split("//").next().unwrap_or("").trim();
+                if !p.is_empty() {
+                    import_path = Some(p.to_string());
+                }
+            }
+            "import" => {
+                let mut text = rest.to_string();
+                let open = |s: &str| s.matches('{').count() as i64 - s.matches('}').count() as i64;
+                let mut depth = open(&text);
+                while depth > 0 {
+                    let Some(next) = lines.next() else {
+                        break;
+                    };
+                    blank(next, &mut out);
+                    depth += open(next);
+                    text.push('\n');
+                    text.push_str(next);
+                }
+                if active {
+                    imports.extend(parse_imports(&text));
+                }
+            }
+            _ => {}
+        }
+    }
+    debug_assert_eq!(out.len(), src.len());
+    Preprocessed {
+        text: out,
+        import_path,
+        imports,
+        dialect,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keeps_offsets_and_picks_the_default_branch() {
+        let src = "#import a::b\n#ifdef X\nfn f() {}\n#else\nfn g() {}\n#endif\nconst N = #{N}u;\n";
+        let p = preprocess(src);
+        assert_eq!(p.text.len(), src.len());
+        assert!(p.text.contains("fn g() {}"));
+        assert!(!p.text.contains("fn f"));
+        assert!(p.text.contains("const N =    1u;"));
+        assert_eq!(p.imports[0].path, vec!["a", "b"]);
+    }
+
+    #[test]
+    fn parses_nested_imports() {
+        let i = parse_imports(
+            "bevy_pbr::{\n mesh_view_bindings::view, forward_io::{VertexOutput as V},\n}",
+        );
+        assert_eq!(i.len(), 2);
+        assert_eq!(i[0].path, vec!["bevy_pbr", "mesh_view_bindings", "view"]);
+        assert_eq!(i[1].alias.as_deref(), Some("V"));
+        let i = parse_imports("a::b as c");
+        assert_eq!(i[0].path, vec!["a", "b"]);
+        assert_eq!(i[0].alias.as_deref(), Some("c"));
+    }
+}
