@@ -31,9 +31,10 @@ use std::sync::{Arc, RwLock};
 pub use library::ShaderLibrary;
 
 use super::Lowered;
-use crate::model::{ExprKind, Model, Origin};
+use crate::model::Model;
 use crate::source::{SourceFile, Span};
 use crate::Problem;
+use preprocess::Defs;
 
 static DEFAULT_LIBRARY: RwLock<Option<Arc<ShaderLibrary>>> = RwLock::new(None);
 
@@ -95,17 +96,28 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 }
 
 fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lowered {
-    let composed = library::compose(library, path, text);
-    let module = match naga::front::wgsl::parse_str(&composed.text) {
-        Ok(m) => m,
-        Err(e) => {
-            return Lowered {
-                model: Model::default(),
-                problems: vec![explain(&e, &composed, text)],
-                analysed: false,
+    let mut first_error = None;
+    for defs in [Defs::None, Defs::All] {
+        let composed = library::compose(library, path, text, defs);
+        match naga::front::wgsl::parse_str(&composed.text) {
+            Ok(m) => return lower_parsed(&m, &composed),
+            Err(e) => {
+                first_error.get_or_insert_with(|| explain(&e, &composed, text));
+                if !composed.dialect {
+                    break;
+                }
             }
         }
-    };
+    }
+    Lowered {
+        model: Model::default(),
+        problems: first_error.into_iter().collect(),
+        analysed: false,
+    }
+}
+
+fn lower_parsed(module: &naga::Module, composed: &library::Composed) -> Lowered {
+    let module = module.clone();
     let mut validator = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
         naga::valid::Capabilities::all(),
@@ -126,7 +138,6 @@ fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lo
             }
         }
     }
-    let _ = (ExprKind::Var(0), Origin::Param);
     Lowered {
         model,
         problems: Vec::new(),

@@ -11,7 +11,7 @@
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::path::{Path, PathBuf};
 
-use super::preprocess::{preprocess, Import, Preprocessed};
+use super::preprocess::{preprocess_with, Defs, Import, Preprocessed};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum ItemKind {
@@ -34,8 +34,8 @@ struct Item {
 #[derive(Clone, Debug)]
 struct LibModule {
     path: PathBuf,
-    pre: Preprocessed,
-    items: Vec<Item>,
+    /// Preprocessed with [`Defs::None`] and [`Defs::All`].
+    pres: [(Preprocessed, Vec<Item>); 2],
     /// A file without `#define_import_path`, imported by its file stem
     /// (vello's `#import config`): a textual include with plain names.
     include: bool,
@@ -45,7 +45,9 @@ struct LibModule {
 /// without one, by file stem), for resolving `#import`s.
 #[derive(Clone, Debug, Default)]
 pub struct ShaderLibrary {
-    modules: HashMap<String, LibModule>,
+    /// Several files may declare the same path (naga_oil's examples copy
+    /// bevy's): the one nearest to the importing file wins.
+    modules: HashMap<String, Vec<LibModule>>,
     by_stem: HashMap<String, Vec<String>>,
 }
 
@@ -57,8 +59,12 @@ impl ShaderLibrary {
     /// Adds one `.wgsl`/`.wesl` file.
     pub fn add(&mut self, path: impl Into<PathBuf>, text: &str) {
         let path = path.into();
-        let pre = preprocess(text);
-        let items = scan_items(&pre.text);
+        let pres = [Defs::None, Defs::All].map(|d| {
+            let pre = preprocess_with(text, d);
+            let items = scan_items(&pre.text);
+            (pre, items)
+        });
+        let pre = &pres[0].0;
         let (key, include) = match &pre.import_path {
             Some(p) => (p.clone(), false),
             None => (format!("file:{}", path.display()), true),
@@ -71,10 +77,9 @@ impl ShaderLibrary {
                     .push(key.clone());
             }
         }
-        self.modules.entry(key).or_insert(LibModule {
+        self.modules.entry(key).or_default().push(LibModule {
             path,
-            pre,
-            items,
+            pres,
             include,
         });
     }
@@ -112,20 +117,34 @@ impl ShaderLibrary {
         self.modules.is_empty()
     }
 
+    /// The module `key` as seen from the file at `from`.
+    fn get(&self, key: &str, from: &Path) -> Option<&LibModule> {
+        self.modules
+            .get(key)?
+            .iter()
+            .max_by_key(|m| nearness(&m.path, from))
+    }
+
+    fn contains(&self, key: &str) -> bool {
+        self.modules.contains_key(key)
+    }
+
     /// The include module for `#import stem` from `from`: the candidate
     /// nearest to the importing file.
     fn include_for(&self, stem: &str, from: &Path) -> Option<&str> {
         let keys = self.by_stem.get(stem)?;
         keys.iter()
-            .max_by_key(|k| {
-                let p = &self.modules[k.as_str()].path;
-                p.ancestors()
-                    .skip(1)
-                    .position(|a| from.starts_with(a))
-                    .map_or(0, |i| 1000 - i)
-            })
+            .max_by_key(|k| nearness(&self.modules[k.as_str()][0].path, from))
             .map(String::as_str)
     }
+}
+
+/// How close `path` is to `from`: the depth of their common ancestor.
+fn nearness(path: &Path, from: &Path) -> usize {
+    path.ancestors()
+        .skip(1)
+        .find(|a| from.starts_with(a))
+        .map_or(0, |a| a.components().count())
 }
 
 // ------------------------------------------------------------------ tokens
@@ -335,10 +354,12 @@ struct Scope {
     items: HashMap<String, (String, String)>,
     includes: Vec<String>,
     unresolved: Vec<String>,
+    /// Which preprocessing of the library modules is used.
+    p: usize,
 }
 
 fn canon(lib: &ShaderLibrary, key: &str, item: &str) -> String {
-    if lib.modules.get(key).is_some_and(|m| m.include) {
+    if lib.modules.get(key).is_some_and(|m| m[0].include) {
         return item.to_string();
     }
     let m: String = key
@@ -361,18 +382,21 @@ impl Scope {
         own: Option<&str>,
         imports: &[Import],
         from: &Path,
+        root: &Path,
         own_items: HashSet<String>,
+        p: usize,
     ) -> Scope {
         let mut s = Scope {
             own: own.map(str::to_string),
             own_items,
+            p,
             ..Scope::default()
         };
         for imp in imports {
             let full = imp.path.join("::");
             let last = imp.path.last().cloned().unwrap_or_default();
             let name = imp.alias.clone().unwrap_or(last.clone());
-            if lib.modules.contains_key(&full) {
+            if lib.contains(&full) {
                 s.modules.insert(name, full);
                 continue;
             }
@@ -384,11 +408,7 @@ impl Scope {
             }
             if imp.path.len() >= 2 {
                 let prefix = imp.path[..imp.path.len() - 1].join("::");
-                if lib
-                    .modules
-                    .get(&prefix)
-                    .is_some_and(|m| m.items.iter().any(|i| i.name == last))
-                {
+                if s.has(lib, &prefix, &last, root) {
                     s.items.insert(name, (prefix, last));
                     continue;
                 }
@@ -398,13 +418,17 @@ impl Scope {
         s
     }
 
-    fn has(lib: &ShaderLibrary, key: &str, item: &str) -> bool {
-        lib.modules
-            .get(key)
-            .is_some_and(|m| m.items.iter().any(|i| i.name == item))
+    fn has(&self, lib: &ShaderLibrary, key: &str, item: &str, root: &Path) -> bool {
+        lib.get(key, root)
+            .is_some_and(|m| m.pres[self.p].1.iter().any(|i| i.name == item))
     }
 
-    fn resolve(&self, lib: &ShaderLibrary, segs: &[String]) -> Option<(String, String)> {
+    fn resolve(
+        &self,
+        lib: &ShaderLibrary,
+        segs: &[String],
+        root: &Path,
+    ) -> Option<(String, String)> {
         let item = segs.last()?.clone();
         if segs.len() == 1 {
             if self.own_items.contains(&item) {
@@ -414,14 +438,14 @@ impl Scope {
                 return Some(r.clone());
             }
             for k in &self.includes {
-                if Self::has(lib, k, &item) {
+                if self.has(lib, k, &item, root) {
                     return Some((k.clone(), item));
                 }
             }
             return None;
         }
         let prefix = segs[..segs.len() - 1].join("::");
-        if Self::has(lib, &prefix, &item) {
+        if self.has(lib, &prefix, &item, root) {
             return Some((prefix, item));
         }
         if let Some(base) = self.modules.get(&segs[0]) {
@@ -429,7 +453,7 @@ impl Scope {
             for s in &segs[1..segs.len() - 1] {
                 key = format!("{key}::{s}");
             }
-            if Self::has(lib, &key, &item) {
+            if self.has(lib, &key, &item, root) {
                 return Some((key, item));
             }
         }
@@ -500,14 +524,19 @@ pub struct Composed {
     pub appended: Vec<(std::ops::Range<usize>, String, String)>,
     /// Imports that name no module or item of the library.
     pub unresolved: Vec<String>,
+    /// Whether the file uses naga_oil directives.
     pub dialect: bool,
 }
 
 /// Composes `source` (at `path`) with the items it imports from `lib`.
-pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
-    let pre = preprocess(source);
+pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Composed {
+    let p = match defs {
+        Defs::None => 0,
+        Defs::All => 1,
+    };
+    let pre = preprocess_with(source, defs);
     let root_items: HashSet<String> = scan_items(&pre.text).into_iter().map(|i| i.name).collect();
-    let scope = Scope::new(lib, None, &pre.imports, path, root_items);
+    let scope = Scope::new(lib, None, &pre.imports, path, path, root_items, p);
     let toks = tokens(&pre.text);
     let mut text = pre.text.clone();
     let mut queue: VecDeque<(String, String)> = VecDeque::new();
@@ -527,7 +556,7 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
         if segs.len() == 1 && scope.own_items.contains(&segs[0]) {
             continue;
         }
-        match scope.resolve(lib, segs) {
+        match scope.resolve(lib, segs, path) {
             Some((k, item)) => {
                 let n = segs.join("__");
                 if seen.insert((k.clone(), item.clone())) {
@@ -545,17 +574,17 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
     let mut scopes: HashMap<String, Scope> = HashMap::new();
     let mut rewritten: HashMap<(String, String), String> = HashMap::new();
     while let Some((key, item)) = queue.pop_front() {
-        let Some(m) = lib.modules.get(&key) else {
+        let Some(m) = lib.get(&key, path) else {
             continue;
         };
         let scope = scopes.entry(key.clone()).or_insert_with(|| {
-            let own: HashSet<String> = m.items.iter().map(|i| i.name.clone()).collect();
-            Scope::new(lib, Some(&key), &m.pre.imports, &m.path, own)
+            let own: HashSet<String> = m.pres[p].1.iter().map(|i| i.name.clone()).collect();
+            Scope::new(lib, Some(&key), &m.pres[p].0.imports, &m.path, path, own, p)
         });
-        let Some(it) = m.items.iter().find(|i| i.name == item) else {
+        let Some(it) = m.pres[p].1.iter().find(|i| i.name == item) else {
             continue;
         };
-        let slice = &m.pre.text[it.start..it.end];
+        let slice = &m.pres[p].0.text[it.start..it.end];
         let toks = tokens(slice);
         let mut out = String::with_capacity(slice.len() + 64);
         let mut last = 0;
@@ -564,7 +593,7 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
                 continue;
             };
             let t = &toks[i];
-            let new = match scope.resolve(lib, segs) {
+            let new = match scope.resolve(lib, segs, path) {
                 Some((k, name)) => {
                     let c = canon(lib, &k, &name);
                     if seen.insert((k.clone(), name.clone())) {
@@ -593,10 +622,9 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str) -> Composed {
         if n == c || !declared.insert(n.clone()) {
             continue;
         }
-        let Some(kind) = lib.modules[&k]
-            .items
-            .iter()
-            .find(|i| i.name == item)
+        let Some(kind) = lib
+            .get(&k, path)
+            .and_then(|m| m.pres[p].1.iter().find(|i| i.name == item))
             .map(|i| i.kind)
         else {
             continue;

@@ -652,7 +652,13 @@ impl<'a> Lowerer<'a> {
         }
         let (lo, hi) = match (within, before) {
             (Some(w), _) => (w.start, w.end),
-            (None, Some(b)) => (b.saturating_sub(4096), b),
+            (None, Some(b)) => {
+                let mut lo = b.saturating_sub(4096);
+                while !self.text.is_char_boundary(lo) {
+                    lo += 1;
+                }
+                (lo, b)
+            }
             (None, None) => return Span::default(),
         };
         let hay = &self.text[lo..hi];

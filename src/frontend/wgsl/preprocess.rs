@@ -211,7 +211,26 @@ impl ImportParser<'_> {
     }
 }
 
+/// Which shader defs are assumed set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Defs {
+    /// None but the file's own `#define`s: `#ifdef X` is false, the `#else`
+    /// branch is linted. Tried first.
+    None,
+    /// Every def is set: the first branch of each `#ifdef`/`#if` is linted,
+    /// `#ifndef` is false. The fallback when the default configuration
+    /// does not compile (shaders that only exist with a feature on).
+    All,
+}
+
 pub fn preprocess(src: &str) -> Preprocessed {
+    preprocess_with(src, Defs::None)
+}
+
+pub fn preprocess_with(src: &str, policy: Defs) -> Preprocessed {
+    let all = policy == Defs::All;
+    let defined = |defs: &HashMap<String, String>, name: &str| all || defs.contains_key(name);
+    let test_if = |defs: &HashMap<String, String>, e: &str| all || eval_if(e, defs);
     let mut out = String::with_capacity(src.len());
     let mut defs: HashMap<String, String> = HashMap::new();
     let mut stack: Vec<Frame> = Vec::new();
@@ -237,9 +256,9 @@ pub fn preprocess(src: &str) -> Preprocessed {
         match word {
             "ifdef" | "ifndef" | "if" => {
                 let cond = match word {
-                    "ifdef" => defs.contains_key(first_word(rest)),
-                    "ifndef" => !defs.contains_key(first_word(rest)),
-                    _ => eval_if(rest, &defs),
+                    "ifdef" => defined(&defs, first_word(rest)),
+                    "ifndef" => !defined(&defs, first_word(rest)),
+                    _ => test_if(&defs, rest),
                 };
                 stack.push(Frame {
                     outer: active,
@@ -256,9 +275,9 @@ pub fn preprocess(src: &str) -> Preprocessed {
                         (k, rest[k.len()..].trim())
                     };
                     let cond = match kind {
-                        "ifdef" => defs.contains_key(first_word(arg)),
-                        "ifndef" => !defs.contains_key(first_word(arg)),
-                        "if" => eval_if(arg, &defs),
+                        "ifdef" => defined(&defs, first_word(arg)),
+                        "ifndef" => !defined(&defs, first_word(arg)),
+                        "if" => test_if(&defs, arg),
                         _ => true,
                     };
                     let now = !f.taken && cond;
