@@ -95,18 +95,39 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+fn missing_enable(message: &str) -> Option<&str> {
+    let rest = message.strip_prefix("the `")?;
+    let (ext, tail) = rest.split_once('`')?;
+    tail.starts_with(" enable extension is not enabled")
+        .then_some(ext)
+}
+
 fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lowered {
     let mut first_error = None;
     for defs in [Defs::None, Defs::All] {
         let composed = library::compose(library, path, text, defs);
-        match naga::front::wgsl::parse_str(&composed.text) {
-            Ok(m) => return lower_parsed(&m, &composed),
-            Err(e) => {
-                first_error.get_or_insert_with(|| explain(&e, &composed, text));
-                if !composed.dialect {
-                    break;
-                }
+        // `enable` directives the composed module needs (a polyfill without
+        // its `enable f16;`, an imported binding array) go in a prefix whose
+        // length is subtracted from every span.
+        let mut prefix = String::new();
+        for _ in 0..4 {
+            let full = format!("{prefix}{}", composed.text);
+            match naga::front::wgsl::parse_str(&full) {
+                Ok(m) => return lower_parsed(&m, &full, prefix.len(), &composed),
+                Err(e) => match missing_enable(e.message()) {
+                    Some(ext) if !prefix.contains(ext) => {
+                        prefix = format!("enable {ext};{prefix}");
+                    }
+                    _ => {
+                        first_error
+                            .get_or_insert_with(|| explain(&e, &composed, text, prefix.len()));
+                        break;
+                    }
+                },
             }
+        }
+        if !composed.dialect {
+            break;
         }
     }
     Lowered {
@@ -116,26 +137,35 @@ fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lo
     }
 }
 
-fn lower_parsed(module: &naga::Module, composed: &library::Composed) -> Lowered {
-    let module = module.clone();
+fn lower_parsed(
+    module: &naga::Module,
+    full: &str,
+    offset: usize,
+    composed: &library::Composed,
+) -> Lowered {
     let mut validator = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
         naga::valid::Capabilities::all(),
     );
-    let info = validator.validate(&module).ok();
-    let functions = lower::lower_module(&module, info.as_ref(), &composed.text, composed.limit);
+    let info = validator.validate(module).ok();
+    let limit = composed.limit;
+    let functions = lower::lower_module(module, info.as_ref(), full, offset, offset + limit);
     let mut model = Model { functions };
-    // Nothing in the model may point past the user's text.
+    // Spans into the user's text; nothing may point past it.
+    let fix = |s: Span| {
+        let s = Span::new(s.start.saturating_sub(offset), s.end.saturating_sub(offset));
+        if s.end > limit {
+            Span::new(limit, limit)
+        } else {
+            s
+        }
+    };
     for f in &mut model.functions {
         for e in &mut f.exprs {
-            if e.span.end > composed.limit {
-                e.span = Span::new(composed.limit, composed.limit);
-            }
+            e.span = fix(e.span);
         }
         for b in &mut f.bindings {
-            if b.span.end > composed.limit {
-                b.span = Span::new(0, 0);
-            }
+            b.span = fix(b.span);
         }
     }
     Lowered {
@@ -146,8 +176,17 @@ fn lower_parsed(module: &naga::Module, composed: &library::Composed) -> Lowered 
 }
 
 /// One line saying why a file was not analysed.
-fn explain(e: &naga::front::wgsl::ParseError, composed: &library::Composed, text: &str) -> Problem {
-    let span = e.labels().next().and_then(|(s, _)| s.to_range());
+fn explain(
+    e: &naga::front::wgsl::ParseError,
+    composed: &library::Composed,
+    text: &str,
+    offset: usize,
+) -> Problem {
+    let span = e
+        .labels()
+        .next()
+        .and_then(|(s, _)| s.to_range())
+        .map(|r| r.start.saturating_sub(offset)..r.end.saturating_sub(offset));
     let message = e.message().to_string();
     match span {
         Some(r) if r.start < composed.limit => {

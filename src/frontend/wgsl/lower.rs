@@ -28,13 +28,14 @@ pub fn lower_module(
     module: &Module,
     info: Option<&naga::valid::ModuleInfo>,
     text: &str,
+    lo: usize,
     limit: usize,
 ) -> Vec<Function> {
     let mut out = Vec::new();
     for (handle, fun) in module.functions.iter() {
         let fun_info = info.map(|i| &i[handle]);
         let name = fun.name.clone().unwrap_or_default();
-        if let Some(f) = Lowerer::run(module, fun, fun_info, name, None, text, limit) {
+        if let Some(f) = Lowerer::run(module, fun, fun_info, name, None, text, lo, limit) {
             out.push(f);
         }
     }
@@ -53,6 +54,7 @@ pub fn lower_module(
             ep.name.clone(),
             stage,
             text,
+            lo,
             limit,
         ) {
             out.push(f);
@@ -180,6 +182,7 @@ impl<'a> Lowerer<'a> {
         name: String,
         stage: Option<Stage>,
         text: &'a str,
+        lo: usize,
         limit: usize,
     ) -> Option<Function> {
         // Only the user's functions: the first located expression decides.
@@ -187,7 +190,7 @@ impl<'a> Lowerer<'a> {
             .expressions
             .iter()
             .find_map(|(h, _)| span_of(fun.expressions.get_span(h)))?;
-        if first_span.end > limit || first_span.end > text.len() {
+        if first_span.start < lo || first_span.end > limit || first_span.end > text.len() {
             return None;
         }
         let (types, shapes) = Self::types(module, fun, info);

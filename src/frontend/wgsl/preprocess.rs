@@ -56,12 +56,27 @@ fn blank(line: &str, out: &mut String) {
     }
 }
 
-/// Replaces `#{NAME}` with a right-aligned `1`.
+/// Replaces `#{NAME}` (and the older `#NAME`) with a right-aligned `1`.
 fn substitute(line: &str, out: &mut String) {
     let mut rest = line;
-    while let Some(i) = rest.find("#{") {
-        let Some(j) = rest[i..].find('}') else {
-            break;
+    while let Some(i) = rest.find('#') {
+        let after = &rest[i + 1..];
+        let j = if after.starts_with('{') {
+            match rest[i..].find('}') {
+                Some(j) => j,
+                None => break,
+            }
+        } else {
+            let n = after
+                .bytes()
+                .take_while(|b| b.is_ascii_alphanumeric() || *b == b'_')
+                .count();
+            if n == 0 {
+                out.push_str(&rest[..=i]);
+                rest = &rest[i + 1..];
+                continue;
+            }
+            n
         };
         out.push_str(&rest[..i]);
         let width = j + 1;
