@@ -1,5 +1,5 @@
 use halfpixel::frontend::wgsl;
-use halfpixel::model::{ExprKind, Function, Origin};
+use halfpixel::model::{BinOp, Builtin, ExprKind, Function, Origin, Stage};
 use halfpixel::source::{Language, SourceFile};
 use std::collections::BTreeMap;
 
@@ -28,31 +28,177 @@ fn dump(f: &Function, text: &str) -> String {
     s
 }
 
-#[test]
-fn dump_compute() {
-    let text = r#"
+fn lower(text: &str) -> halfpixel::frontend::Lowered {
+    wgsl::lower(&SourceFile::new("a.wgsl", Language::Wgsl, text))
+}
+
+fn find<'a>(l: &'a halfpixel::frontend::Lowered, name: &str) -> &'a Function {
+    l.model
+        .functions
+        .iter()
+        .find(|f| f.name == name)
+        .expect("function")
+}
+
+fn texts<'a>(f: &Function, text: &'a str) -> Vec<&'a str> {
+    f.exprs
+        .iter()
+        .map(|e| &text[e.span.start..e.span.end])
+        .collect()
+}
+
+const COMPUTE: &str = r#"
 @group(0) @binding(0) var img: texture_storage_2d<rgba8unorm, write>;
-struct U { resolution: vec2<f32>, }
-@group(0) @binding(1) var<uniform> u: U;
 @compute @workgroup_size(8, 8)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let dims = textureDimensions(img);
-    if (gid.x >= dims.x || gid.y >= dims.y) { return; }
+    if (gid.x >= dims.x) { return; }
     let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);
-    let p = (uv + 0.5) * 2.0 - (1.0);
-    var acc = 0.0;
-    for (var i = 0u; i < 4u; i++) { acc += f32(i) * 0.25 + floor(p.x); }
-    let q = p * u.resolution + vec2(acc, round(uv.y));
-    textureStore(img, vec2<i32>(gid.xy), vec4<f32>(q, 0.0, 1.0));
+    textureStore(img, vec2<i32>(gid.xy), vec4<f32>(uv, 0.0, 1.0));
 }
 "#;
-    let src = SourceFile::new("a.wgsl", Language::Wgsl, text);
-    let l = wgsl::lower(&src);
-    for f in &l.model.functions {
-        println!("{}", dump(f, text));
+
+#[test]
+fn compute_shader_builtins_and_spans() {
+    let l = lower(COMPUTE);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "main");
+    assert_eq!(f.stage, Some(Stage::Compute));
+    let gid = f.bindings.iter().position(|b| b.name == "gid").unwrap();
+    assert_eq!(
+        f.bindings[gid].origin,
+        Origin::Builtin(Builtin::InvocationId)
+    );
+    let t = texts(f, COMPUTE);
+    assert!(
+        t.contains(&"vec2<f32>(gid.xy) / vec2<f32>(dims)"),
+        "{}",
+        dump(f, COMPUTE)
+    );
+    assert!(t.contains(&"textureDimensions(img)"));
+    let div = f
+        .exprs
+        .iter()
+        .find(|e| matches!(e.kind, ExprKind::Binary(BinOp::Div, ..)))
+        .unwrap();
+    let ExprKind::Binary(_, a, b) = div.kind else {
+        unreachable!()
+    };
+    assert!(matches!(f.expr(a).kind, ExprKind::Cast(_)));
+    assert!(f.expr(a).ty.is_float());
+    let ExprKind::Cast(inner) = f.expr(b).kind else {
+        panic!()
+    };
+    let ExprKind::Var(dims) = f.expr(inner).kind else {
+        panic!()
+    };
+    assert_eq!(
+        &COMPUTE[f.expr(inner).span.start..f.expr(inner).span.end],
+        "dims"
+    );
+    let Origin::Let { init: Some(init) } = f.bindings[dims].origin else {
+        panic!()
+    };
+    assert!(matches!(&f.expr(init).kind, ExprKind::Call(n, _) if n == "textureDimensions"));
+    assert!(f.expr(init).ty.is_unsigned_int());
+    // every span lies inside the text and children inside parents
+    for e in &f.exprs {
+        if let Some(p) = e.parent {
+            assert!(f.expr(p).span.contains(e.span), "{e:?}");
+        }
     }
-    println!("{:?}", l.problems);
-    let _ = (ExprKind::Var(0), Origin::Param);
+}
+
+const FRAGMENT: &str = r#"
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+}
+@fragment
+fn fs(in: VertexOutput) -> @location(0) vec4<f32> {
+    let p = in.clip_position.xy + 0.5;
+    return vec4<f32>(p, in.uv);
+}
+@fragment
+fn fs2(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(round(pos.xy), 0.0, 1.0);
+}
+"#;
+
+#[test]
+fn fragment_position_param_and_struct_member() {
+    let l = lower(FRAGMENT);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "fs");
+    assert_eq!(f.stage, Some(Stage::Fragment));
+    let member = f
+        .exprs
+        .iter()
+        .find(|e| matches!(e.kind, ExprKind::Var(b) if f.bindings[b].origin == Origin::Builtin(Builtin::FragPosition)))
+        .expect("in.clip_position is a FragPosition builtin");
+    assert_eq!(
+        &FRAGMENT[member.span.start..member.span.end],
+        "in.clip_position"
+    );
+    assert!(texts(f, FRAGMENT).contains(&"in.clip_position.xy + 0.5"));
+    // in.uv is an ordinary field
+    assert!(f
+        .exprs
+        .iter()
+        .any(|e| matches!(&e.kind, ExprKind::Field(_, n) if n == "uv")));
+    let f2 = find(&l, "fs2");
+    let pos = f2.bindings.iter().find(|b| b.name == "pos").unwrap();
+    assert_eq!(pos.origin, Origin::Builtin(Builtin::FragPosition));
+    assert!(texts(f2, FRAGMENT).contains(&"round(pos.xy)"));
+}
+
+#[test]
+fn naga_oil_file_keeps_spans() {
+    let mut lib = wgsl::ShaderLibrary::new();
+    lib.add(
+        "lib/view.wgsl",
+        "#define_import_path my::view\nstruct View { viewport: vec4<f32>, }\n@group(0) @binding(0) var<uniform> view: View;\nfn size() -> vec2<f32> { return view.viewport.zw; }\n",
+    );
+    let text = "#import my::view::{view, View}\n#import my::view as v\n#ifdef FEATURE\nfn nope() -> i32 { return undefined_thing; }\n#else\n@fragment\nfn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {\n    let uv = (p.xy + 0.5) / view.viewport.zw * v::size();\n    return vec4<f32>(uv, 0.0, 1.0);\n}\n#endif\n";
+    let src = SourceFile::new("shader.wgsl", Language::Wgsl, text);
+    let l = wgsl::lower_with_library(&src, &lib);
+    assert!(l.analysed, "{:?}", l.problems);
+    assert_eq!(l.model.functions.len(), 1);
+    let f = find(&l, "fs");
+    let t = texts(f, text);
+    assert!(
+        t.contains(&"(p.xy + 0.5) / view.viewport.zw * v::size()"),
+        "{t:?}"
+    );
+    assert!(t.contains(&"view.viewport"));
+    assert!(t.contains(&"v::size()"));
+}
+
+#[test]
+fn unresolved_import_is_reported() {
+    let text = "#import nowhere::thing\nfn f() -> f32 { return thing(1.0); }\n";
+    let l = lower(text);
+    assert!(!l.analysed);
+    assert_eq!(l.problems.len(), 1);
+    assert!(
+        l.problems[0].message.contains("nowhere::thing"),
+        "{:?}",
+        l.problems
+    );
+    let broken = lower("fn f( { let");
+    assert!(!broken.analysed);
+    assert_eq!(broken.problems.len(), 1);
+}
+
+#[test]
+fn embedded_spans_are_shifted() {
+    let rust = "const S: &str = r#\"@fragment fn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> { return p + 0.5; }\"#;";
+    let start = rust.find("@fragment").unwrap();
+    let end = rust.rfind("\"#").unwrap();
+    let l = wgsl::lower_embedded(&rust[start..end], start);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "fs");
+    assert!(texts(f, rust).contains(&"p + 0.5"));
 }
 
 /// Corpus statistics (not a unit test): `cargo test --test wgsl_frontend

@@ -175,6 +175,7 @@ struct Lowerer<'a> {
 }
 
 impl<'a> Lowerer<'a> {
+    #[allow(clippy::too_many_arguments)]
     fn run(
         module: &'a Module,
         fun: &'a naga::Function,

@@ -183,9 +183,8 @@ impl ImportParser<'_> {
             let before = self.i;
             self.item(prefix, out);
             self.ws();
-            if self.i < self.s.len() && self.s[self.i] == b',' {
-                self.i += 1;
-            } else if self.i == before {
+            // skip a `,`, or one byte when nothing was read
+            if (self.i < self.s.len() && self.s[self.i] == b',') || self.i == before {
                 self.i += 1;
             }
         }
