@@ -27,13 +27,24 @@ pub fn lower(source: &SourceFile) -> Lowered {
                 functions: Vec::new(),
             };
             collector.visit_file(&file);
-            Lowered {
+            let mut lowered = Lowered {
                 model: Model {
                     functions: collector.functions,
                 },
                 problems: Vec::new(),
                 analysed: true,
+            };
+            for (start, text) in embedded_wgsl(&file, &source.text, offset) {
+                let shader = super::wgsl::lower_embedded(text, start);
+                lowered.model.functions.extend(shader.model.functions);
+                lowered
+                    .problems
+                    .extend(shader.problems.into_iter().map(|p| Problem {
+                        message: format!("embedded WGSL: {}", p.message),
+                        span: p.span,
+                    }));
             }
+            lowered
         }
         Err(err) => {
             let span = byte_span(err.span(), offset);
@@ -49,6 +60,97 @@ pub fn lower(source: &SourceFile) -> Lowered {
     };
     proc_macro2::extra::invalidate_current_thread_spans();
     lowered
+}
+
+/// WGSL shader sources written inline in Rust: string literals passed to
+/// `ShaderSource::Wgsl(…)` (directly, through `Cow::Borrowed`, `.into()`,
+/// `Cow::from`), or `const`/`static` strings passed to it by name. Returns
+/// the byte offset of each literal's content in the file and the content.
+/// Literals with escapes are skipped: their content does not map 1:1 onto
+/// the file's bytes.
+fn embedded_wgsl<'t>(file: &syn::File, text: &'t str, offset: usize) -> Vec<(usize, &'t str)> {
+    #[derive(Default)]
+    struct Finder {
+        used_literals: Vec<syn::LitStr>,
+        used_names: Vec<String>,
+        named_literals: Vec<(String, syn::LitStr)>,
+        in_wgsl: usize,
+    }
+    impl<'ast> Visit<'ast> for Finder {
+        fn visit_expr_call(&mut self, call: &'ast syn::ExprCall) {
+            let is_wgsl = matches!(&*call.func, syn::Expr::Path(p)
+                if p.path.segments.last().is_some_and(|s| s.ident == "Wgsl"));
+            self.in_wgsl += is_wgsl as usize;
+            syn::visit::visit_expr_call(self, call);
+            self.in_wgsl -= is_wgsl as usize;
+        }
+        fn visit_lit_str(&mut self, lit: &'ast syn::LitStr) {
+            if self.in_wgsl > 0 {
+                self.used_literals.push(lit.clone());
+            }
+        }
+        fn visit_expr_path(&mut self, p: &'ast syn::ExprPath) {
+            if self.in_wgsl > 0 {
+                if let Some(seg) = p.path.segments.last() {
+                    self.used_names.push(seg.ident.to_string());
+                }
+            }
+        }
+        fn visit_item_const(&mut self, c: &'ast syn::ItemConst) {
+            if let syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(lit),
+                ..
+            }) = &*c.expr
+            {
+                self.named_literals.push((c.ident.to_string(), lit.clone()));
+            }
+            syn::visit::visit_item_const(self, c);
+        }
+        fn visit_item_static(&mut self, st: &'ast syn::ItemStatic) {
+            if let syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(lit),
+                ..
+            }) = &*st.expr
+            {
+                self.named_literals
+                    .push((st.ident.to_string(), lit.clone()));
+            }
+            syn::visit::visit_item_static(self, st);
+        }
+    }
+    let mut finder = Finder::default();
+    finder.visit_file(file);
+    let mut literals = finder.used_literals;
+    for (name, lit) in finder.named_literals {
+        if finder.used_names.contains(&name) {
+            literals.push(lit);
+        }
+    }
+    let mut out: Vec<(usize, &str)> = literals
+        .iter()
+        .filter_map(|lit| {
+            let span = byte_span(lit.span(), offset);
+            let token = text.get(span.start..span.end)?;
+            let (open, close) = literal_delimiters(token)?;
+            let start = span.start + open;
+            let end = span.end - close;
+            Some((start, text.get(start..end)?))
+        })
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// The lengths of a string literal token's opening and closing delimiters
+/// (`r#"` and `"#`), or `None` when its content has escapes.
+fn literal_delimiters(token: &str) -> Option<(usize, usize)> {
+    if let Some(raw) = token.strip_prefix('r') {
+        let hashes = raw.bytes().take_while(|&b| b == b'#').count();
+        return Some((1 + hashes + 1, 1 + hashes));
+    }
+    let body = token.strip_prefix('"')?.strip_suffix('"')?;
+    (!body.contains('\\')).then_some((1, 1))
 }
 
 /// What `syn::parse_file` strips before parsing: a byte-order mark and a

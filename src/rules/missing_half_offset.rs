@@ -109,14 +109,14 @@ fn quantify(a: &Analysis, m: &Mapping, extent_text: &str) -> Option<String> {
     }
     let chain = a.literal_chain(m.root);
     let w = 1000.0;
-    let extent_text = if m.index.width > 1 {
-        "extent"
+    let extent = if m.index.width > 1 {
+        "an extent of 1000".to_string()
     } else {
-        extent_text
+        format!("`{extent_text} = 1000`")
     };
     let at = |x: f64| apply_chain(x * scale / w, &chain);
     Some(format!(
-        "for `{extent_text} = 1000`: pixel 0 maps to {:.3} and pixel 999 to {:.3}; pixel centers should map to {}..{}",
+        "for {extent}: pixel 0 maps to {:.3} and pixel 999 to {:.3}; pixel centers should map to {}..{}",
         at(0.0),
         at(999.0),
         trim(at(0.5)),

@@ -1,0 +1,19 @@
+// A Bevy-style shader in the naga_oil dialect.
+#define_import_path my_app::post
+
+#ifdef TONEMAP
+const EXPOSURE: f32 = 2.0;
+#else
+const EXPOSURE: f32 = 1.0;
+#endif
+
+@group(0) @binding(0) var screen: texture_storage_2d<rgba16float, read_write>;
+
+@compute @workgroup_size(8, 8, 1)
+fn vignette(@builtin(global_invocation_id) global_id: vec3<u32>) {
+    let size = textureDimensions(screen);
+    let uv = vec2<f32>(global_id.xy) / vec2<f32>(size); //~ missing-half-offset
+    let d = distance(uv, vec2<f32>(0.5));
+    let c = textureLoad(screen, vec2<i32>(global_id.xy));
+    textureStore(screen, vec2<i32>(global_id.xy), c * (1.0 - d) * EXPOSURE);
+}
