@@ -299,6 +299,19 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
             });
         }
     }
+    if walked.files.iter().any(|f| f.language == Language::Wgsl) {
+        // `#import`s resolve against every shader under the lint roots.
+        let roots: Vec<PathBuf> = paths
+            .iter()
+            .map(|p| match p.is_file() {
+                true => p.parent().map(Path::to_path_buf).unwrap_or_default(),
+                false => p.clone(),
+            })
+            .collect();
+        crate::frontend::wgsl::set_default_library(std::sync::Arc::new(
+            crate::frontend::wgsl::ShaderLibrary::from_paths(&roots),
+        ));
+    }
     run.files = check_files(&walked.files, opts);
     run.files.extend(extra);
     run.files.sort_by(|a, b| a.path.cmp(&b.path));
