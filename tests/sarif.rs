@@ -194,10 +194,11 @@ fn sarif_shape() {
     let driver = &run["tool"]["driver"];
     assert_eq!(driver["name"], "halfpixel");
     assert_eq!(driver["version"], env!("CARGO_PKG_VERSION"));
-    assert!(driver["informationUri"]
-        .as_str()
-        .unwrap()
-        .starts_with("https://"));
+    // Only a real address: the package's `repository` or `homepage`.
+    let repository = [env!("CARGO_PKG_REPOSITORY"), env!("CARGO_PKG_HOMEPAGE")]
+        .into_iter()
+        .find(|s| !s.is_empty());
+    assert_eq!(driver["informationUri"].as_str(), repository);
 
     // Every rule, plus the pseudo-rule, with the required descriptions.
     let descriptors = driver["rules"].as_array().unwrap();

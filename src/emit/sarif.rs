@@ -36,11 +36,10 @@ const SCHEMA: &str =
     "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json";
 
 /// The package's `repository` (or `homepage`) from Cargo.toml, when set.
-fn information_uri() -> &'static str {
+fn information_uri() -> Option<&'static str> {
     [env!("CARGO_PKG_REPOSITORY"), env!("CARGO_PKG_HOMEPAGE")]
         .into_iter()
         .find(|s| !s.is_empty())
-        .unwrap_or("https://github.com/halfpixel/halfpixel")
 }
 
 /// UTF-16 positions within one source file.
@@ -393,7 +392,7 @@ pub(super) fn emit(
     }
 
     let successful = notifications.is_empty();
-    let log = json!({
+    let mut log = json!({
         "$schema": SCHEMA,
         "version": "2.1.0",
         "runs": [{
@@ -424,6 +423,14 @@ pub(super) fn emit(
             "results": results,
         }],
     });
+    if information_uri().is_none() {
+        if let Some(driver) = log
+            .pointer_mut("/runs/0/tool/driver")
+            .and_then(|d| d.as_object_mut())
+        {
+            driver.remove("informationUri");
+        }
+    }
     serde_json::to_writer_pretty(&mut *out, &log).map_err(io::Error::other)?;
     writeln!(out)
 }
