@@ -51,3 +51,12 @@ pub fn phase(t: f32, period: f32) -> f32 {
 pub fn fract_uv(u: f32) -> f32 {
     (u * 4.0) % 1.0
 }
+
+pub fn wrap_after_guard(mut tx: i32, src_width: u32) -> i32 {
+    // resvg's convolve matrix: negatives are lifted before the `%`.
+    while tx < 0 {
+        tx += src_width as i32;
+    }
+    tx %= src_width as i32;
+    tx
+}

@@ -41,6 +41,9 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(neg) = negative_evidence(&a, dividend, modulus, float, assign) else {
                 continue;
             };
+            if guarded_against_negative(&a, dividend) {
+                continue;
+            }
             out.push(diagnostic(
                 &a,
                 ctx.language(),
@@ -248,6 +251,26 @@ fn negative_evidence(
     Some(Negative {
         span,
         message: format!("`{name}` is a signed coordinate"),
+    })
+}
+
+/// `while tx < 0 { tx += w }` or `if x + dx >= 0`: the function compares the
+/// dividend (or one of its terms) with zero, so it handles negatives itself.
+fn guarded_against_negative(a: &Analysis, dividend: ExprId) -> bool {
+    let mut ts = Vec::new();
+    terms(a, dividend, false, &mut ts, 0);
+    let mut keys: Vec<String> = ts
+        .iter()
+        .filter(|&&(t, _)| a.literal(t).is_none())
+        .map(|&(t, _)| a.key(t))
+        .collect();
+    keys.push(a.key(dividend));
+    a.f.ids().any(|id| match a.kind(id) {
+        ExprKind::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
+            (a.is_literal(*r, 0.0) && keys.contains(&a.key(*l)))
+                || (a.is_literal(*l, 0.0) && keys.contains(&a.key(*r)))
+        }
+        _ => false,
     })
 }
 
