@@ -119,3 +119,40 @@ fn explain_prints_the_rule_readme() {
         assert_eq!(text.trim(), rule.docs.trim(), "explain {} differs from its README", rule.id);
     }
 }
+
+fn run_halfpixel(args: &[&str]) -> (i32, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_halfpixel"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap())
+}
+
+#[test]
+fn the_quick_start_finds_every_rule_in_the_bundled_examples() {
+    let (status, out) = run_halfpixel(&["check", "examples", "--format", "concise"]);
+    assert_eq!(status, 1, "findings mean exit status 1:\n{out}");
+    for rule in rules::all() {
+        assert!(
+            out.contains(&format!("[{}]", rule.id)),
+            "`check examples` shows no `{}` finding:\n{out}",
+            rule.id
+        );
+    }
+}
+
+#[test]
+fn the_readme_sample_is_real_output() {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let marker = "A finding looks like this:\n\n```\n";
+    let start = readme.find(marker).expect("README shows a sample finding") + marker.len();
+    let end = start + readme[start..].find("```").unwrap();
+    let sample = &readme[start..end];
+    let (_, out) = run_halfpixel(&["check", "examples/camera.rs", "--color", "never"]);
+    let trimmed: String = out.lines().map(|l| format!("{}\n", l.trim_end())).collect();
+    assert!(
+        trimmed.starts_with(sample),
+        "the README's sample differs from `halfpixel check examples/camera.rs`:\n{trimmed}"
+    );
+}
