@@ -44,3 +44,8 @@ pub fn sample_wrapped(src: &[u32], width: usize, x: i64, offset_x: i64) -> u32 {
     let sx = (x + offset_x).rem_euclid(width as i64); //~ signed-remainder-wrap
     src[sx as usize]
 }
+
+pub fn wrap_left(x: i32, width: i32) -> i32 {
+    let nx = x - 1;
+    nx.rem_euclid(width) //~ signed-remainder-wrap
+}

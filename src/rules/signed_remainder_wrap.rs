@@ -185,6 +185,11 @@ fn negative_evidence(
     float: bool,
     assign: bool,
 ) -> Option<Negative> {
+    // `let nx = x + dx; nx % width`: look at what the binding holds.
+    let dividend = match a.kind(a.unparen(dividend)) {
+        ExprKind::Var(b) if !assign => a.let_init(*b).unwrap_or(dividend),
+        _ => dividend,
+    };
     let mut ts = Vec::new();
     terms(a, dividend, false, &mut ts, 0);
     let key = a.key(modulus);
