@@ -11,8 +11,9 @@
 //!
 //! Every failing case is listed before the test fails.
 //! `HALFPIXEL_BLESS=1 cargo test --test corpus` rewrites the `.fixed` files.
-//! `cargo test --test corpus -- <rule-id>` still runs everything but prints
-//! only the cases of rules whose id contains the filter.
+//! `HALFPIXEL_RULE=<rule-id> cargo test --test corpus -- --nocapture` still
+//! checks everything but prints only the cases of rules whose id contains
+//! the filter.
 
 use halfpixel::fix::{fix_source, FixOptions};
 use halfpixel::rules;
@@ -222,7 +223,7 @@ fn coverage(cases: &[Case]) -> BTreeMap<(String, &'static str), (usize, usize)> 
 #[test]
 fn corpus() {
     let bless = std::env::var_os("HALFPIXEL_BLESS").is_some();
-    let filter: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+    let filter: Option<String> = std::env::var("HALFPIXEL_RULE").ok();
     let cases = cases();
     assert!(!cases.is_empty(), "no corpus cases under rules/");
     let mut report = String::new();

@@ -370,15 +370,20 @@ impl Lowerer {
                     self.bind_pat(sub, None, false, &|_| Origin::Opaque);
                 }
             }
-            syn::Pat::Type(pt) => {
-                let ty = type_of(&pt.ty);
-                self.bind_pat(&pt.pat, Some(ty), true, origin_of);
-            }
+            syn::Pat::Type(pt) => match &*pt.pat {
+                syn::Pat::Tuple(t) => {
+                    let tys = tuple_types(&pt.ty, t.elems.len());
+                    for (i, elem) in t.elems.iter().enumerate() {
+                        let origin = origin_of(i);
+                        self.bind_pat(elem, tys[i], true, &|_| origin.clone());
+                    }
+                }
+                _ => self.bind_pat(&pt.pat, Some(type_of(&pt.ty)), true, origin_of),
+            },
             syn::Pat::Tuple(t) => {
-                let tys = ty_elems(ty, t.elems.len());
                 for (i, elem) in t.elems.iter().enumerate() {
                     let origin = origin_of(i);
-                    self.bind_pat(elem, tys[i], annotated, &|_| origin.clone());
+                    self.bind_pat(elem, None, annotated, &|_| origin.clone());
                 }
             }
             syn::Pat::Paren(p) => self.bind_pat(&p.pat, ty, annotated, origin_of),
@@ -441,14 +446,19 @@ impl Lowerer {
     }
 
     fn bind_let(&mut self, pat: &syn::Pat, init: Option<ExprId>) {
-        let (pat, ty, annotated) = match pat {
-            syn::Pat::Type(pt) => (&*pt.pat, Some(type_of(&pt.ty)), true),
-            other => (other, None, false),
+        let (pat, syn_ty) = match pat {
+            syn::Pat::Type(pt) => (&*pt.pat, Some(&*pt.ty)),
+            other => (other, None),
         };
+        let annotated = syn_ty.is_some();
+        let ty = syn_ty.map(type_of);
         match (pat, init) {
             (syn::Pat::Tuple(t), Some(init)) => {
                 let parts = self.tuple_parts(init, t.elems.len());
-                let tys = ty_elems(ty, t.elems.len());
+                let tys = match syn_ty {
+                    Some(syn_ty) => tuple_types(syn_ty, t.elems.len()),
+                    None => vec![None; t.elems.len()],
+                };
                 for (i, elem) in t.elems.iter().enumerate() {
                     let part = parts.as_ref().map(|p| p[i]);
                     let elem_ty = known_or(tys[i], part.map(|p| self.ty(p)));
@@ -947,9 +957,14 @@ pub fn strip_adapters(f: &crate::model::Function, mut id: ExprId) -> ExprId {
     }
 }
 
-fn ty_elems(ty: Option<Ty>, n: usize) -> Vec<Option<Ty>> {
-    let _ = ty;
-    vec![None; n]
+/// The element types of a tuple type written in the source, `(u32, u32)`.
+fn tuple_types(ty: &syn::Type, n: usize) -> Vec<Option<Ty>> {
+    match ty {
+        syn::Type::Tuple(t) if t.elems.len() == n => {
+            t.elems.iter().map(|e| Some(type_of(e))).collect()
+        }
+        _ => vec![None; n],
+    }
 }
 
 /// The first of two types that is known.

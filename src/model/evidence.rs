@@ -166,13 +166,10 @@ impl<'a> Analysis<'a> {
                 if base_index.width < 2 {
                     return None;
                 }
-                let extent = base_index
-                    .extent
-                    .and_then(|ext| self.component_of(ext, comp));
                 Some(Index {
                     expr: id,
                     axis,
-                    extent,
+                    extent: None,
                     evidence: base_index.evidence,
                     width: comp.len() as u8,
                 })
@@ -344,13 +341,6 @@ impl<'a> Analysis<'a> {
             }
             _ => None,
         }
-    }
-
-    /// The `comp` component of an extent vector (`dims` → `dims.x`).
-    fn component_of(&self, ext: ExprId, comp: &str) -> Option<ExprId> {
-        let _ = comp;
-        let _ = ext;
-        None
     }
 
     // ------------------------------------------------------------ extents
@@ -525,11 +515,9 @@ impl<'a> Analysis<'a> {
                 // to it then is index arithmetic (`y * w + x`), not an offset.
                 ExprKind::Cast(_) if self.f.exprs[p].ty.is_int() => return None,
                 ExprKind::Paren(_) | ExprKind::Neg(_) | ExprKind::Cast(_) => id = p,
-                ExprKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r) => {
+                ExprKind::Binary(BinOp::Add | BinOp::Sub, l, r) => {
                     let other = if *l == id { *r } else { *l };
-                    if self.literal(other).is_none()
-                        && !(*op == BinOp::Sub && *r == other && self.is_subtracted_half(other))
-                    {
+                    if self.literal(other).is_none() {
                         return Some(other);
                     }
                     id = p;
@@ -556,10 +544,6 @@ impl<'a> Analysis<'a> {
                 }
             }
         }
-    }
-
-    fn is_subtracted_half(&self, _id: ExprId) -> bool {
-        false
     }
 
     /// The binding whose `let` initializer is exactly `id`.
