@@ -527,7 +527,16 @@ impl Lowerer {
                 let inner = self.expr(&u.expr);
                 let ty = self.ty(inner);
                 match u.op {
-                    syn::UnOp::Neg(_) => self.push(ExprKind::Neg(inner), span, ty),
+                    syn::UnOp::Neg(_) => {
+                        let ty = match ty.scalar {
+                            Scalar::Int { .. } => Ty {
+                                scalar: Scalar::Int { signed: true },
+                                ..ty
+                            },
+                            _ => ty,
+                        };
+                        self.push(ExprKind::Neg(inner), span, ty)
+                    }
                     syn::UnOp::Deref(_) => self.push(ExprKind::Paren(inner), span, ty),
                     _ => self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN),
                 }
@@ -778,7 +787,13 @@ impl Lowerer {
                 width: 1,
             }
         } else {
-            arith_type(self.ty(lhs), self.ty(rhs))
+            // An unsuffixed literal takes the type of the other operand.
+            let is_lit =
+                |id: ExprId| matches!(self.b.function.exprs[id].kind, ExprKind::Lit { .. });
+            match (is_lit(lhs), is_lit(rhs)) {
+                (true, false) => arith_type(self.ty(rhs), self.ty(lhs)),
+                _ => arith_type(self.ty(lhs), self.ty(rhs)),
+            }
         };
         self.push(ExprKind::Binary(op, lhs, rhs), span, ty)
     }
