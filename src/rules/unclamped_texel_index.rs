@@ -98,7 +98,7 @@ fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled, used: &IndexU
         )
         .with_label(used.label.span, used.label.message.clone())
         .with_note(format!(
-            "for `{extent_text} = 1000`: a coordinate of 1.0 gives index 1000, one past the last pixel 999; clamp with `.min({extent_text} - 1)` (point sampling is `floor(u * w)` clamped to `w - 1`)"
+            "for `{extent_text} = 1000`: a coordinate of 1.0 gives index 1000, one past the last pixel 999; clamp it to `{extent_text} - 1` (point sampling is `floor(u * w)` clamped to `w - 1`)"
         ));
     if let Some(fix) = fix(ctx, a, id, s) {
         d = d.with_fix(fix);

@@ -1,0 +1,11 @@
+// halfpixel-test: unsafe-fixes
+// Point sampling with textureLoad from a UV in [0, 1].
+@group(0) @binding(0) var src: texture_2d<f32>;
+
+@fragment
+fn fs_main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
+    let dims = textureDimensions(src);
+    let x = u32(uv.x * f32(dims.x)); //~ unclamped-texel-index
+    let y = u32(uv.y * f32(dims.y)); //~ unclamped-texel-index
+    return textureLoad(src, vec2<u32>(x, y), 0);
+}
