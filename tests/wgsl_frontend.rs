@@ -255,3 +255,67 @@ fn corpus_statistics() {
     }
     println!("wgsl: {ok} analysed, {skipped} skipped ({fns} functions)");
 }
+
+fn lower_in(lib: &wgsl::ShaderLibrary, path: &str, text: &str) -> halfpixel::frontend::Lowered {
+    wgsl::lower_with_library(&SourceFile::new(path, Language::Wgsl, text), lib)
+}
+
+#[test]
+fn naga_oil_virtual_and_override_fn() {
+    let mut lib = wgsl::ShaderLibrary::new();
+    let m = "#define_import_path m\nvirtual fn inner(a: f32) -> f32 { return a * 2.0; }\nfn outer() -> f32 { return inner(1.0); }\n";
+    lib.add("lib/m.wgsl", m);
+    assert!(lower_in(&lib, "lib/m.wgsl", m).analysed);
+    let top = "#import m\noverride fn m::inner(a: f32) -> f32 { return a * 3.0; }\nfn top() -> f32 { return m::outer(); }\n";
+    let l = lower_in(&lib, "top.wgsl", top);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "m__inner");
+    assert!(texts(f, top).contains(&"a * 3.0"));
+    // overriding a function that is not virtual is naga_oil's error too
+    let bad = "#import m\noverride fn m::outer() -> f32 { return 9.0; }\n";
+    let l = lower_in(&lib, "bad.wgsl", bad);
+    assert!(!l.analysed);
+    assert!(l.problems[0].message.contains("is not a `virtual fn`"));
+}
+
+#[test]
+fn legacy_item_import_syntax() {
+    let mut lib = wgsl::ShaderLibrary::new();
+    lib.add(
+        "lib/consts.wgsl",
+        "#define_import_path consts\nconst X: u32 = 1u;\nfn double(v: u32) -> u32 { return v * 2u; }\n",
+    );
+    let text = "#import consts X, double\nfn main() -> u32 { return double(X); }\n";
+    let l = lower_in(&lib, "top.wgsl", text);
+    assert!(l.analysed, "{:?}", l.problems);
+}
+
+#[test]
+fn def_search_picks_a_configuration_that_declares_the_missing_names() {
+    let lib = wgsl::ShaderLibrary::new();
+    // neither "no defs" (no `T`) nor "all defs" (`T` twice) compiles
+    let text = "#ifdef LOW\nconst T: f32 = 0.1;\n#endif\n#ifdef HIGH\nconst T: f32 = 0.2;\n#endif\n@compute @workgroup_size(8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let x = f32(gid.x) * T;\n}\n";
+    let l = lower_in(&lib, "a.wgsl", text);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "main");
+    assert!(texts(f, text).contains(&"f32(gid.x) * T"));
+}
+
+#[test]
+fn names_from_include_files_next_to_the_shader() {
+    // iced joins `quad.wgsl` and `quad/solid.wgsl` at run time
+    let mut lib = wgsl::ShaderLibrary::new();
+    lib.add(
+        "shader/quad.wgsl",
+        "struct Globals { scale: f32, }\n@group(0) @binding(0) var<uniform> globals: Globals;\n",
+    );
+    let text = "@fragment\nfn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {\n    return vec4<f32>(p.xy * globals.scale, 0.0, 1.0);\n}\n";
+    lib.add("shader/quad/solid.wgsl", text);
+    let l = lower_in(&lib, "shader/quad/solid.wgsl", text);
+    assert!(l.analysed, "{:?}", l.problems);
+    assert!(texts(find(&l, "fs"), text).contains(&"p.xy * globals.scale"));
+    // a deliberately broken file stays skipped, with the name
+    let l = lower_in(&lib, "other/x.wgsl", "fn f() -> f32 { return zdd; }\n");
+    assert!(!l.analysed);
+    assert!(l.problems[0].message.contains("zdd"), "{:?}", l.problems);
+}

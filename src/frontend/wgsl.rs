@@ -18,6 +18,18 @@
 //! 4. [`lower`](lower::lower_module): each function and entry point of the
 //!    user's part becomes a model `Function`.
 //!
+//! Configurations, in turn, until one parses: no shader defs; every def;
+//! then a def set searched for (an `#ifdef D` region of the file or of a
+//! module it imports that declares an identifier or struct member naga
+//! missed adds `D`: fxaa's `EDGE_THRESH_MIN_LOW`, bevy's
+//! `VERTEX_OUTPUT_INSTANCE_INDEX`). In each, a name naga reports undefined
+//! is looked up once more among the items of whole-module imports and in
+//! include files (no `#define_import_path`) next to the file, as iced and
+//! vello join them at run time. naga_oil's `virtual fn` / `override fn a::f`
+//! are blanked keywords (the override replaces the import; overriding a
+//! function that is not virtual is reported), the older `#import a x, y`
+//! is `a::{x, y}`, entry points of imported modules become plain functions.
+//!
 //! A file naga cannot parse is not analysed: `Lowered::analysed` is false and
 //! the problem says why in one line (an unresolved import, an undefined
 //! identifier, a parse error at line:column).
@@ -26,6 +38,7 @@ mod library;
 mod lower;
 pub mod preprocess;
 
+use std::collections::BTreeSet;
 use std::sync::{Arc, RwLock};
 
 pub use library::ShaderLibrary;
@@ -102,39 +115,154 @@ fn missing_enable(message: &str) -> Option<&str> {
         .then_some(ext)
 }
 
+/// What one attempt of a configuration says: lowered, or why not and the
+/// identifier naga missed (for the fallbacks).
+enum Attempt {
+    Done(Box<Lowered>),
+    Failed {
+        problem: Problem,
+        /// `no definition in scope for identifier` / `invalid field accessor`.
+        missing: Option<String>,
+        /// Whether `missing` is an undefined identifier (not a field).
+        undefined: bool,
+        module_texts: Vec<String>,
+    },
+}
+
+fn attempt(
+    path: &std::path::Path,
+    text: &str,
+    library: &ShaderLibrary,
+    defs: Defs,
+    extra: &BTreeSet<String>,
+) -> (Attempt, bool) {
+    let composed = library::compose(library, path, text, defs, extra);
+    if let Some(why) = &composed.invalid {
+        let problem = Problem {
+            message: why.clone(),
+            span: None,
+        };
+        let a = Attempt::Failed {
+            problem,
+            missing: None,
+            undefined: false,
+            module_texts: Vec::new(),
+        };
+        return (a, false);
+    }
+    // `enable` directives the composed module needs (a polyfill without
+    // its `enable f16;`, an imported binding array) go in a prefix whose
+    // length is subtracted from every span.
+    let mut prefix = String::new();
+    loop {
+        let full = format!("{prefix}{}", composed.text);
+        match naga::front::wgsl::parse_str(&full) {
+            Ok(m) => {
+                let l = lower_parsed(&m, &full, prefix.len(), &composed);
+                return (Attempt::Done(Box::new(l)), composed.dialect);
+            }
+            Err(e) => match missing_enable(e.message()) {
+                Some(ext) if !prefix.contains(ext) && prefix.len() < 200 => {
+                    prefix = format!("enable {ext};{prefix}");
+                }
+                _ => {
+                    let msg = e.message();
+                    let quoted = msg.split('`').nth(1).map(str::to_string);
+                    let undefined = msg.contains("no definition in scope for identifier");
+                    let missing =
+                        quoted.filter(|_| undefined || msg.contains("invalid field accessor"));
+                    let problem = explain(&e, &composed, text, prefix.len());
+                    let a = Attempt::Failed {
+                        problem,
+                        missing,
+                        undefined,
+                        module_texts: composed.module_texts,
+                    };
+                    return (a, composed.dialect);
+                }
+            },
+        }
+    }
+}
+
+/// Tries configurations in turn: no shader defs, every def, then a def set
+/// searched for: each `#ifdef D` region (of the file or of a module it
+/// imports) that declares an identifier or struct member naga missed adds
+/// `D`. In each, a name naga reports undefined is looked up once more
+/// among whole-module imports and include files next to the file (see
+/// `library::Ctx::extra`). The first problem of the first configuration is
+/// the one reported when none compiles.
 fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lowered {
-    let mut first_error = None;
+    let mut first_error: Option<Problem> = None;
+    let not_analysed = |p: Option<Problem>| Lowered {
+        model: Model::default(),
+        problems: p.into_iter().collect(),
+        analysed: false,
+    };
+    let mut dialect = false;
     for defs in [Defs::None, Defs::All] {
-        let composed = library::compose(library, path, text, defs);
-        // `enable` directives the composed module needs (a polyfill without
-        // its `enable f16;`, an imported binding array) go in a prefix whose
-        // length is subtracted from every span.
-        let mut prefix = String::new();
-        for _ in 0..4 {
-            let full = format!("{prefix}{}", composed.text);
-            match naga::front::wgsl::parse_str(&full) {
-                Ok(m) => return lower_parsed(&m, &full, prefix.len(), &composed),
-                Err(e) => match missing_enable(e.message()) {
-                    Some(ext) if !prefix.contains(ext) => {
-                        prefix = format!("enable {ext};{prefix}");
+        let mut extra = BTreeSet::new();
+        for _ in 0..8 {
+            let (a, d) = attempt(path, text, library, defs, &extra);
+            dialect |= d;
+            match a {
+                Attempt::Done(l) => return *l,
+                Attempt::Failed {
+                    problem,
+                    missing,
+                    undefined,
+                    ..
+                } => {
+                    if problem.message.contains("is not a `virtual fn`") {
+                        return not_analysed(Some(problem));
                     }
-                    _ => {
-                        first_error
-                            .get_or_insert_with(|| explain(&e, &composed, text, prefix.len()));
-                        break;
+                    match missing {
+                        Some(x) if undefined && extra.insert(x.clone()) => {
+                            first_error.get_or_insert(problem);
+                        }
+                        _ => {
+                            first_error.get_or_insert(problem);
+                            break;
+                        }
                     }
-                },
+                }
             }
         }
-        if !composed.dialect {
-            break;
+        if !dialect {
+            return not_analysed(first_error);
         }
     }
-    Lowered {
-        model: Model::default(),
-        problems: first_error.into_iter().collect(),
-        analysed: false,
+    let mut set = BTreeSet::new();
+    let mut extra = BTreeSet::new();
+    for _ in 0..16 {
+        let (a, _) = attempt(path, text, library, Defs::Set(&set), &extra);
+        let Attempt::Failed {
+            missing,
+            undefined,
+            module_texts,
+            ..
+        } = a
+        else {
+            let Attempt::Done(l) = a else { unreachable!() };
+            return *l;
+        };
+        let Some(x) = missing else {
+            break;
+        };
+        let name = x.rsplit("__").next().unwrap_or(&x).to_string();
+        let def = std::iter::once(text)
+            .chain(module_texts.iter().map(String::as_str))
+            .flat_map(|t| preprocess::defs_declaring(t, &name))
+            .find(|d| !set.contains(d));
+        match def {
+            Some(d) => {
+                set.insert(d);
+            }
+            None if undefined && extra.insert(x) => {}
+            None => break,
+        }
     }
+    not_analysed(first_error)
 }
 
 fn lower_parsed(

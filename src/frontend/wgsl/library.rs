@@ -8,8 +8,10 @@
 //! under the name the user's file writes. Spans below the file's length are
 //! the user's; functions from the appended part are not lowered.
 
-use std::collections::{HashMap, HashSet, VecDeque};
+use std::cell::RefCell;
+use std::collections::{BTreeSet, HashMap, HashSet, VecDeque};
 use std::path::{Path, PathBuf};
+use std::sync::Arc as Rc;
 
 use super::preprocess::{preprocess_with, Defs, Import, Preprocessed};
 
@@ -35,7 +37,9 @@ struct Item {
 struct LibModule {
     path: PathBuf,
     /// Preprocessed with [`Defs::None`] and [`Defs::All`].
-    pres: [(Preprocessed, Vec<Item>); 2],
+    pres: [Pre; 2],
+    /// The raw text, for other configurations and the def search.
+    text: String,
     /// A file without `#define_import_path`, imported by its file stem
     /// (vello's `#import config`): a textual include with plain names.
     include: bool,
@@ -62,7 +66,7 @@ impl ShaderLibrary {
         let pres = [Defs::None, Defs::All].map(|d| {
             let pre = preprocess_with(text, d);
             let items = scan_items(&pre.text);
-            (pre, items)
+            Rc::new((pre, items))
         });
         let pre = &pres[0].0;
         let (key, include) = match &pre.import_path {
@@ -80,6 +84,7 @@ impl ShaderLibrary {
         self.modules.entry(key).or_default().push(LibModule {
             path,
             pres,
+            text: text.to_string(),
             include,
         });
     }
@@ -344,6 +349,95 @@ fn scan_items(text: &str) -> Vec<Item> {
 
 // ------------------------------------------------------------------ scopes
 
+type Pre = Rc<(Preprocessed, Vec<Item>)>;
+
+/// One composition: the library, the importing file, the defs, and the
+/// names naga reported undefined on an earlier attempt.
+struct Ctx<'a> {
+    lib: &'a ShaderLibrary,
+    root: &'a Path,
+    defs: Defs<'a>,
+    /// Names naga found no definition for: looked up, as a fallback, among
+    /// the items of whole-module imports (naga_oil's older unqualified
+    /// style) and in include files next to the importing file (iced joins
+    /// `quad.wgsl` and `quad/solid.wgsl` at run time; vello's
+    /// `shared/util.wgsl` uses `config` from `shared/config.wgsl`).
+    extra: &'a BTreeSet<String>,
+    cache: RefCell<HashMap<PathBuf, Pre>>,
+}
+
+impl Ctx<'_> {
+    fn pre(&self, m: &LibModule) -> Pre {
+        match self.defs {
+            Defs::None => m.pres[0].clone(),
+            Defs::All => m.pres[1].clone(),
+            Defs::Set(_) => self
+                .cache
+                .borrow_mut()
+                .entry(m.path.clone())
+                .or_insert_with(|| {
+                    let pre = preprocess_with(&m.text, self.defs);
+                    let items = scan_items(&pre.text);
+                    Rc::new((pre, items))
+                })
+                .clone(),
+        }
+    }
+
+    fn module(&self, key: &str) -> Option<&LibModule> {
+        self.lib.get(key, self.root)
+    }
+
+    fn has(&self, key: &str, item: &str) -> bool {
+        self.module(key)
+            .is_some_and(|m| self.pre(m).1.iter().any(|i| i.name == item))
+    }
+
+    /// An include file (no `#define_import_path`) in the importing file's
+    /// folder or its parent that declares `item`; a file named after the
+    /// folder (`quad.wgsl` for `quad/solid.wgsl`) first.
+    fn nearby(&self, item: &str) -> Option<String> {
+        let dir = self.root.parent()?;
+        let folder = dir.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        let mut best: Option<(usize, String)> = None;
+        for (key, ms) in &self.lib.modules {
+            let m = &ms[0];
+            if !m.include || m.path == self.root {
+                continue;
+            }
+            let Some(mdir) = m.path.parent() else {
+                continue;
+            };
+            let stem = m.path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+            let rank = if mdir == dir {
+                2
+            } else if Some(mdir) == dir.parent() {
+                if stem == folder {
+                    3
+                } else {
+                    1
+                }
+            } else if mdir.parent().is_some() && mdir.parent() == dir.parent() {
+                // a sibling folder (iced's `color/linear_rgb.wgsl` for
+                // `quad/gradient.wgsl`; the first by name)
+                0
+            } else {
+                continue;
+            };
+            if best
+                .as_ref()
+                .is_some_and(|(r, k)| *r > rank || (*r == rank && k <= key))
+            {
+                continue;
+            }
+            if self.pre(m).1.iter().any(|i| i.name == item) {
+                best = Some((rank, key.clone()));
+            }
+        }
+        best.map(|(_, k)| k)
+    }
+}
+
 /// What names mean in one file.
 #[derive(Default)]
 struct Scope {
@@ -354,8 +448,6 @@ struct Scope {
     items: HashMap<String, (String, String)>,
     includes: Vec<String>,
     unresolved: Vec<String>,
-    /// Which preprocessing of the library modules is used.
-    p: usize,
 }
 
 fn canon(lib: &ShaderLibrary, key: &str, item: &str) -> String {
@@ -378,18 +470,16 @@ fn canon(lib: &ShaderLibrary, key: &str, item: &str) -> String {
 
 impl Scope {
     fn new(
-        lib: &ShaderLibrary,
+        ctx: &Ctx,
         own: Option<&str>,
         imports: &[Import],
         from: &Path,
-        root: &Path,
         own_items: HashSet<String>,
-        p: usize,
     ) -> Scope {
+        let lib = ctx.lib;
         let mut s = Scope {
             own: own.map(str::to_string),
             own_items,
-            p,
             ..Scope::default()
         };
         for imp in imports {
@@ -408,7 +498,7 @@ impl Scope {
             }
             if imp.path.len() >= 2 {
                 let prefix = imp.path[..imp.path.len() - 1].join("::");
-                if s.has(lib, &prefix, &last, root) {
+                if ctx.has(&prefix, &last) {
                     s.items.insert(name, (prefix, last));
                     continue;
                 }
@@ -418,17 +508,7 @@ impl Scope {
         s
     }
 
-    fn has(&self, lib: &ShaderLibrary, key: &str, item: &str, root: &Path) -> bool {
-        lib.get(key, root)
-            .is_some_and(|m| m.pres[self.p].1.iter().any(|i| i.name == item))
-    }
-
-    fn resolve(
-        &self,
-        lib: &ShaderLibrary,
-        segs: &[String],
-        root: &Path,
-    ) -> Option<(String, String)> {
+    fn resolve(&self, ctx: &Ctx, segs: &[String]) -> Option<(String, String)> {
         let item = segs.last()?.clone();
         if segs.len() == 1 {
             if self.own_items.contains(&item) {
@@ -438,14 +518,24 @@ impl Scope {
                 return Some(r.clone());
             }
             for k in &self.includes {
-                if self.has(lib, k, &item, root) {
+                if ctx.has(k, &item) {
                     return Some((k.clone(), item));
+                }
+            }
+            if ctx.extra.contains(&item) {
+                let mut glob: Vec<&String> = self.modules.values().collect();
+                glob.sort();
+                if let Some(k) = glob.into_iter().find(|k| ctx.has(k, &item)) {
+                    return Some((k.clone(), item));
+                }
+                if let Some(k) = ctx.nearby(&item) {
+                    return Some((k, item));
                 }
             }
             return None;
         }
         let prefix = segs[..segs.len() - 1].join("::");
-        if self.has(lib, &prefix, &item, root) {
+        if ctx.has(&prefix, &item) {
             return Some((prefix, item));
         }
         if let Some(base) = self.modules.get(&segs[0]) {
@@ -453,7 +543,7 @@ impl Scope {
             for s in &segs[1..segs.len() - 1] {
                 key = format!("{key}::{s}");
             }
-            if self.has(lib, &key, &item, root) {
+            if ctx.has(&key, &item) {
                 return Some((key, item));
             }
         }
@@ -526,23 +616,73 @@ pub struct Composed {
     pub unresolved: Vec<String>,
     /// Whether the file uses naga_oil directives.
     pub dialect: bool,
+    /// Raw texts of the library modules the file imports (directly or
+    /// transitively), for the def search.
+    pub module_texts: Vec<String>,
+    /// A composition naga_oil itself rejects (an `override fn` of a
+    /// function that is not `virtual`).
+    pub invalid: Option<String>,
+}
+
+/// Blanks entry-point attributes of an imported function: naga_oil lets a
+/// shader call an imported entry point as a plain function.
+fn demote_entry_point(body: &mut String) {
+    for attr in ["@fragment", "@vertex", "@compute"] {
+        while let Some(i) = body.find(attr) {
+            body.replace_range(i..i + attr.len(), &" ".repeat(attr.len()));
+        }
+    }
+    while let Some(i) = body.find("@workgroup_size") {
+        let end = body[i..].find(')').map_or(body.len(), |j| i + j + 1);
+        body.replace_range(i..end, &" ".repeat(end - i));
+    }
 }
 
 /// Composes `source` (at `path`) with the items it imports from `lib`.
-pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Composed {
-    let p = match defs {
-        Defs::None => 0,
-        Defs::All => 1,
+/// `extra` are names naga reported undefined on an earlier attempt (see
+/// [`Ctx::extra`]).
+pub fn compose(
+    lib: &ShaderLibrary,
+    path: &Path,
+    source: &str,
+    defs: Defs,
+    extra: &BTreeSet<String>,
+) -> Composed {
+    let ctx = Ctx {
+        lib,
+        root: path,
+        defs,
+        extra,
+        cache: RefCell::default(),
     };
     let pre = preprocess_with(source, defs);
     let root_items: HashSet<String> = scan_items(&pre.text).into_iter().map(|i| i.name).collect();
-    let scope = Scope::new(lib, None, &pre.imports, path, path, root_items, p);
+    let scope = Scope::new(&ctx, None, &pre.imports, path, root_items);
     let toks = tokens(&pre.text);
     let mut text = pre.text.clone();
     let mut queue: VecDeque<(String, String)> = VecDeque::new();
     let mut seen: HashSet<(String, String)> = HashSet::new();
     let mut root_names: Vec<(String, String, String)> = Vec::new();
     let mut unresolved = scope.unresolved.clone();
+    let mut invalid = None;
+    // `override fn a::b::f`: the user's function replaces the imported one.
+    for o in &pre.overrides {
+        let segs: Vec<String> = o.split("::").map(str::to_string).collect();
+        match scope.resolve(&ctx, &segs) {
+            Some((k, item)) => {
+                let virt = ctx
+                    .module(&k)
+                    .is_some_and(|m| ctx.pre(m).0.virtuals.contains(&item));
+                if !virt {
+                    invalid.get_or_insert(format!(
+                        "`override fn {o}`: `{k}::{item}` is not a `virtual fn`"
+                    ));
+                }
+                seen.insert((k, item));
+            }
+            None => unresolved.push(o.clone()),
+        }
+    }
     for i in name_uses(&toks) {
         let Tok::Path(segs) = &toks[i].tok else {
             continue;
@@ -553,11 +693,14 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
             let replaced = text[t.start..t.end].replace("::", "__");
             text.replace_range(t.start..t.end, &replaced);
         }
-        if segs.len() == 1 && scope.own_items.contains(&segs[0]) {
+        if scope.own_items.contains(&segs.join("::")) {
             continue;
         }
-        match scope.resolve(lib, segs, path) {
+        match scope.resolve(&ctx, segs) {
             Some((k, item)) => {
+                if pre.overrides.contains(&segs.join("::")) {
+                    continue;
+                }
                 let n = segs.join("__");
                 if seen.insert((k.clone(), item.clone())) {
                     queue.push_back((k.clone(), item.clone()));
@@ -573,18 +716,23 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
     let mut appended = Vec::new();
     let mut scopes: HashMap<String, Scope> = HashMap::new();
     let mut rewritten: HashMap<(String, String), String> = HashMap::new();
+    let mut module_keys: Vec<String> = scope.modules.values().cloned().collect();
+    module_keys.extend(scope.items.values().map(|(k, _)| k.clone()));
+    module_keys.extend(scope.includes.iter().cloned());
     while let Some((key, item)) = queue.pop_front() {
-        let Some(m) = lib.get(&key, path) else {
+        let Some(m) = ctx.module(&key) else {
             continue;
         };
+        let mp = ctx.pre(m);
+        module_keys.push(key.clone());
         let scope = scopes.entry(key.clone()).or_insert_with(|| {
-            let own: HashSet<String> = m.pres[p].1.iter().map(|i| i.name.clone()).collect();
-            Scope::new(lib, Some(&key), &m.pres[p].0.imports, &m.path, path, own, p)
+            let own: HashSet<String> = mp.1.iter().map(|i| i.name.clone()).collect();
+            Scope::new(&ctx, Some(&key), &mp.0.imports, &m.path, own)
         });
-        let Some(it) = m.pres[p].1.iter().find(|i| i.name == item) else {
+        let Some(it) = mp.1.iter().find(|i| i.name == item) else {
             continue;
         };
-        let slice = &m.pres[p].0.text[it.start..it.end];
+        let slice = &mp.0.text[it.start..it.end];
         let toks = tokens(slice);
         let mut out = String::with_capacity(slice.len() + 64);
         let mut last = 0;
@@ -593,7 +741,7 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
                 continue;
             };
             let t = &toks[i];
-            let new = match scope.resolve(lib, segs, path) {
+            let new = match scope.resolve(&ctx, segs) {
                 Some((k, name)) => {
                     let c = canon(lib, &k, &name);
                     if seen.insert((k.clone(), name.clone())) {
@@ -609,6 +757,9 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
             last = t.end;
         }
         out.push_str(&slice[last..]);
+        if it.kind == ItemKind::Fn {
+            demote_entry_point(&mut out);
+        }
         let start = text.len();
         text.push_str(&out);
         text.push('\n');
@@ -622,10 +773,9 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
         if n == c || !declared.insert(n.clone()) {
             continue;
         }
-        let Some(kind) = lib
-            .get(&k, path)
-            .and_then(|m| m.pres[p].1.iter().find(|i| i.name == item))
-            .map(|i| i.kind)
+        let Some(kind) = ctx
+            .module(&k)
+            .and_then(|m| ctx.pre(m).1.iter().find(|i| i.name == item).map(|i| i.kind))
         else {
             continue;
         };
@@ -644,12 +794,32 @@ pub fn compose(lib: &ShaderLibrary, path: &Path, source: &str, defs: Defs) -> Co
         text.push('\n');
         appended.push((start..text.len(), k, item));
     }
+    for u in &unresolved {
+        let segs: Vec<&str> = u.split("::").collect();
+        for n in 1..segs.len() {
+            let k = segs[..n].join("::");
+            if lib.contains(&k) {
+                module_keys.push(k);
+            }
+        }
+    }
+    let mut module_texts = Vec::new();
+    let mut done = HashSet::new();
+    for k in module_keys {
+        if done.insert(k.clone()) {
+            if let Some(m) = ctx.module(&k) {
+                module_texts.push(m.text.clone());
+            }
+        }
+    }
     Composed {
         text,
         limit,
         appended,
         unresolved,
         dialect: pre.dialect,
+        module_texts,
+        invalid,
     }
 }
 

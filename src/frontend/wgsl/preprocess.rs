@@ -33,6 +33,10 @@ pub struct Preprocessed {
     pub imports: Vec<Import>,
     /// Whether any naga_oil directive was seen.
     pub dialect: bool,
+    /// `virtual fn` names (the keyword is blanked).
+    pub virtuals: Vec<String>,
+    /// `override fn a::b::f` paths (the keyword is blanked).
+    pub overrides: Vec<String>,
 }
 
 struct Frame {
@@ -61,6 +65,27 @@ fn substitute(line: &str, out: &mut String) {
     let mut rest = line;
     while let Some(i) = rest.find('#') {
         let after = &rest[i + 1..];
+        // `##NAME##`, replaced by the host program (bevy's
+        // `##TEXTURE_FORMAT##`): a storage format where a format goes.
+        if let Some(name) = after.strip_prefix('#') {
+            let n = name
+                .bytes()
+                .take_while(|b| b.is_ascii_alphanumeric() || *b == b'_')
+                .count();
+            if n > 0 && name[n..].starts_with("##") {
+                let width = n + 4;
+                let value = if name[..n].contains("FORMAT") && width >= 11 {
+                    "rgba16float"
+                } else {
+                    "1"
+                };
+                out.push_str(&rest[..i]);
+                out.push_str(&" ".repeat(width - value.len()));
+                out.push_str(value);
+                rest = &rest[i + width..];
+                continue;
+            }
+        }
         let j = if after.starts_with('{') {
             match rest[i..].find('}') {
                 Some(j) => j,
@@ -227,7 +252,7 @@ impl ImportParser<'_> {
 
 /// Which shader defs are assumed set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Defs {
+pub enum Defs<'a> {
     /// None but the file's own `#define`s: `#ifdef X` is false, the `#else`
     /// branch is linted. Tried first.
     None,
@@ -235,6 +260,10 @@ pub enum Defs {
     /// `#ifndef` is false. The fallback when the default configuration
     /// does not compile (shaders that only exist with a feature on).
     All,
+    /// Exactly these defs are set (besides the file's own `#define`s): the
+    /// configuration searched for when neither of the above compiles (see
+    /// [`defs_declaring`]).
+    Set(&'a std::collections::BTreeSet<String>),
 }
 
 pub fn preprocess(src: &str) -> Preprocessed {
@@ -247,6 +276,13 @@ pub fn preprocess_with(src: &str, policy: Defs) -> Preprocessed {
     let test_if = |defs: &HashMap<String, String>, e: &str| all || eval_if(e, defs);
     let mut out = String::with_capacity(src.len());
     let mut defs: HashMap<String, String> = HashMap::new();
+    if let Defs::Set(set) = policy {
+        for d in set {
+            defs.insert(d.clone(), "true".into());
+        }
+    }
+    let mut virtuals = Vec::new();
+    let mut overrides = Vec::new();
     let mut stack: Vec<Frame> = Vec::new();
     let mut imports = Vec::new();
     let mut import_path = None;
@@ -257,7 +293,8 @@ pub fn preprocess_with(src: &str, policy: Defs) -> Preprocessed {
         let t = line.trim_start();
         let Some(directive) = t.strip_prefix('#').filter(|d| !d.starts_with('{')) else {
             if active {
-                substitute(line, &mut out);
+                let line = strip_overridable(line, &mut virtuals, &mut overrides);
+                substitute(&line, &mut out);
             } else {
                 blank(line, &mut out);
             }
@@ -331,7 +368,7 @@ pub fn preprocess_with(src: &str, policy: Defs) -> Preprocessed {
                     text.push_str(next);
                 }
                 if active {
-                    imports.extend(parse_imports(&text));
+                    imports.extend(parse_imports(&legacy_items(&text)));
                 }
             }
             _ => {}
@@ -342,8 +379,130 @@ pub fn preprocess_with(src: &str, policy: Defs) -> Preprocessed {
         text: out,
         import_path,
         imports,
-        dialect,
+        dialect: dialect || !virtuals.is_empty() || !overrides.is_empty(),
+        virtuals,
+        overrides,
     }
+}
+
+/// naga_oil's `virtual fn f` and `override fn a::b::f`: the keyword is
+/// blanked (same length), the names are recorded.
+fn strip_overridable(
+    line: &str,
+    virtuals: &mut Vec<String>,
+    overrides: &mut Vec<String>,
+) -> String {
+    let t = line.trim_start();
+    let indent = line.len() - t.len();
+    for (kw, list) in [("virtual", virtuals), ("override", overrides)] {
+        let Some(rest) = t.strip_prefix(kw) else {
+            continue;
+        };
+        let after = rest.trim_start();
+        if rest.len() == after.len() || !after.starts_with("fn") {
+            continue;
+        }
+        let name: String = after[2..]
+            .trim_start()
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':')
+            .collect();
+        if name.is_empty() {
+            continue;
+        }
+        list.push(name);
+        let mut s = line[..indent].to_string();
+        s.push_str(&" ".repeat(kw.len()));
+        s.push_str(rest);
+        return s;
+    }
+    line.to_string()
+}
+
+/// naga_oil's older item syntax `#import a::b x, y` is `a::b::{x, y}`.
+fn legacy_items(text: &str) -> String {
+    let t = text.trim();
+    if t.contains('{') {
+        return text.to_string();
+    }
+    let Some((path, items)) = t.split_once(char::is_whitespace) else {
+        return text.to_string();
+    };
+    let items = items.trim();
+    if items.is_empty() || items.starts_with("as ") || items.starts_with("//") {
+        return text.to_string();
+    }
+    format!("{path}::{{{items}}}")
+}
+
+/// The defs that, set, make a conditional region of `text` declare `name`
+/// (a struct member `name:`, or an item/let `const name`, `var name`,
+/// `fn name`, `struct name`, `let name`): the innermost `#ifdef D` /
+/// `#else ifdef D` / `#if D` around such a line, for the def search.
+pub fn defs_declaring(text: &str, name: &str) -> Vec<String> {
+    let mut stack: Vec<Option<String>> = Vec::new();
+    let mut out: Vec<String> = Vec::new();
+    for line in text.lines() {
+        let t = line.trim_start();
+        if let Some(d) = t.strip_prefix('#') {
+            let word = first_word(d);
+            let rest = d[word.len()..].trim();
+            match word {
+                "ifdef" | "if" => stack.push(Some(first_word(rest).to_string())),
+                "ifndef" => stack.push(None),
+                "else" | "elif" => {
+                    let k = first_word(rest);
+                    let def = match (word, k) {
+                        ("elif", _) => Some(k.to_string()),
+                        (_, "ifdef" | "if") => Some(first_word(rest[k.len()..].trim()).to_string()),
+                        _ => None,
+                    };
+                    if let Some(top) = stack.last_mut() {
+                        *top = def;
+                    }
+                }
+                "endif" => {
+                    stack.pop();
+                }
+                _ => {}
+            }
+            continue;
+        }
+        let Some(Some(def)) = stack.last() else {
+            continue;
+        };
+        let code = t.split("//").next().unwrap_or("");
+        let declares = code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'));
+        let words: Vec<&str> = declares.filter(|w| !w.is_empty()).collect();
+        let var_decl = code.match_indices("var").any(|(i, _)| {
+            let before = code[..i].chars().next_back();
+            let mut rest = &code[i + 3..];
+            if before.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_') {
+                return false;
+            }
+            if let Some(r) = rest.trim_start().strip_prefix('<') {
+                rest = r.split_once('>').map_or("", |(_, r)| r);
+            }
+            let r = rest.trim_start();
+            r.strip_prefix(name)
+                .is_some_and(|t| !t.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
+        });
+        let hit = var_decl
+            || words.windows(2).any(|w| {
+                w[1] == name && matches!(w[0], "const" | "var" | "fn" | "struct" | "let" | "alias")
+            })
+            || {
+                // a member `name: T` (possibly after attributes)
+                let after_attrs = code.rsplit(')').next().unwrap_or(code).trim_start();
+                after_attrs
+                    .strip_prefix(name)
+                    .is_some_and(|r| r.trim_start().starts_with(':'))
+            };
+        if hit && !def.is_empty() && !out.contains(def) {
+            out.push(def.clone());
+        }
+    }
+    out
 }
 
 #[cfg(test)]
