@@ -412,3 +412,36 @@ fn cargo_subcommand_manifest_path_and_options() {
     );
     assert_eq!(code(&o), 2);
 }
+
+const PIXEL_BUG: &str = "fn render(width: u32) {\n    for x in 0..width {\n        let u = x as f32 / width as f32;\n        let _ = u;\n    }\n}\n";
+
+#[test]
+fn real_rule_findings_and_select() {
+    if halfpixel::rules::find("missing-half-offset").is_none() {
+        return;
+    }
+    let d = tmp();
+    write(d.path(), "src/render.rs", PIXEL_BUG);
+    let o = halfpixel(d.path(), &["check", "--format", "concise"]);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    assert!(
+        stdout(&o).contains("src/render.rs:3:17: warning[missing-half-offset]"),
+        "{}",
+        stdout(&o)
+    );
+    let o = halfpixel(d.path(), &["check", "--select", "round-to-pixel"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    let o = halfpixel(d.path(), &["check", "--ignore=missing-half-offset"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    let o = halfpixel(
+        d.path(),
+        &[
+            "check",
+            "--select",
+            "missing-half-offset,round-to-pixel",
+            "--ignore",
+            "round-to-pixel",
+        ],
+    );
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+}
