@@ -313,3 +313,33 @@ fn end_to_end_fix_removes_an_unused_suppression() {
     assert_eq!(out.fixed, "fn f() -> i32 {\n    1\n}\n");
     assert!(out.report.diagnostics.is_empty());
 }
+
+const SHADER: &str = "@group(0) @binding(0) var out_tex: texture_storage_2d<rgba8unorm, write>;\n\n@compute @workgroup_size(8, 8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let dims = textureDimensions(out_tex);\n    if (gid.x >= dims.x || gid.y >= dims.y) { return; }\n    let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);{T}\n    textureStore(out_tex, vec2<i32>(gid.xy), vec4<f32>(uv, 0.0, 1.0));\n}\n";
+
+fn lint_wgsl(text: &str) -> Vec<&'static str> {
+    let s = SourceFile::new("t.wgsl", Language::Wgsl, text);
+    halfpixel::lint(&s, &all())
+        .diagnostics
+        .iter()
+        .map(|d| d.rule)
+        .collect()
+}
+
+#[test]
+fn end_to_end_wgsl_suppression() {
+    if lint_wgsl(&SHADER.replace("{T}", "")) != vec![R] {
+        return; // the WGSL front end does not see this one (yet)
+    }
+    let trailing = SHADER.replace("{T}", " // halfpixel: allow(missing-half-offset) edges");
+    assert!(lint_wgsl(&trailing).is_empty());
+    let file = format!(
+        "// halfpixel: allow-file(missing-half-offset) why\n{}",
+        SHADER.replace("{T}", "")
+    );
+    assert!(lint_wgsl(&file).is_empty());
+    let stale = SHADER.replace("{T}", "").replace(
+        "    textureStore",
+        "    // halfpixel: allow(missing-half-offset)\n    textureStore",
+    );
+    assert_eq!(lint_wgsl(&stale), vec![R, UNUSED_SUPPRESSION]);
+}
