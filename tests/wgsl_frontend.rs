@@ -319,3 +319,31 @@ fn names_from_include_files_next_to_the_shader() {
     assert!(!l.analysed);
     assert!(l.problems[0].message.contains("zdd"), "{:?}", l.problems);
 }
+
+#[test]
+fn for_loop_variable_is_a_range_index() {
+    let text = "@group(0) @binding(0) var<storage, read_write> out: array<f32>;\nfn f(n: u32) {\n    for (var i = 0u; i < n; i++) {\n        out[i] = f32(i) / f32(n);\n    }\n    for (var j = 0u; j < n; j++) {\n        j += 1u;\n    }\n}\n";
+    let l = lower(text);
+    assert!(l.analysed, "{:?}", l.problems);
+    let f = find(&l, "f");
+    let i = f.bindings.iter().find(|b| b.name == "i").unwrap();
+    let Origin::RangeIndex { range } = i.origin else {
+        panic!("{}", dump(f, text));
+    };
+    assert!(!i.mutated);
+    let r = &f.exprs[range];
+    assert_eq!(&text[r.span.start..r.span.end], "i < n");
+    let ExprKind::Range {
+        start: Some(s),
+        end: Some(e),
+        inclusive: false,
+    } = r.kind
+    else {
+        panic!("{:?}", r.kind);
+    };
+    assert_eq!(&text[f.exprs[s].span.start..f.exprs[s].span.end], "0u");
+    assert_eq!(&text[f.exprs[e].span.start..f.exprs[e].span.end], "n");
+    // mutated in the body: left a mutated `var`
+    let j = f.bindings.iter().find(|b| b.name == "j").unwrap();
+    assert!(matches!(j.origin, Origin::Let { .. }) && j.mutated, "{j:?}");
+}

@@ -313,6 +313,14 @@ impl<'a> Lowerer<'a> {
     }
 }
 
+/// A `for (var i = a; i < n; i++)` loop (see `Lowerer::for_loops`).
+struct ForLoop {
+    var: Handle<naga::LocalVariable>,
+    condition: Handle<Expression>,
+    inclusive: bool,
+    step: Handle<Expression>,
+}
+
 /// The shape of a naga type, as far as field access needs it.
 #[derive(Clone, Copy)]
 enum Shape {
@@ -877,10 +885,18 @@ impl<'a> Lowerer<'a> {
                 s.values.insert(0, init);
             }
         }
+        let mut loops = Vec::new();
+        self.for_loops(&self.fun.body, &mut loops);
         for (v, s) in stores {
             let Some(&binding) = self.locals.get(&v) else {
                 continue;
             };
+            if let Some(range) = self.for_range(v, &s, &loops) {
+                let b = &mut self.b.function.bindings[binding];
+                b.origin = Origin::RangeIndex { range };
+                b.mutated = false;
+                continue;
+            }
             let init = match s.values.as_slice() {
                 [one] => self.first.get(one).copied(),
                 _ => None,
@@ -889,6 +905,142 @@ impl<'a> Lowerer<'a> {
             b.origin = Origin::Let { init };
             b.mutated = s.values.len() > 1 || s.partial;
         }
+    }
+
+    /// `for (var i = a; i < n; i++)` loops, as naga lowers them: a `Loop`
+    /// whose body starts with `if (i < n) {} else { break; }` and whose
+    /// continuing block is the single store `i = i + 1`.
+    fn for_loops(&self, block: &naga::Block, out: &mut Vec<ForLoop>) {
+        use Expression as E;
+        let local = |p: Handle<Expression>| match self.fun.expressions[p] {
+            E::LocalVariable(v) => Some(v),
+            _ => None,
+        };
+        let loaded = |h: Handle<Expression>| match self.fun.expressions[h] {
+            E::Load { pointer } => local(pointer),
+            _ => None,
+        };
+        for stmt in block.iter() {
+            match stmt {
+                Statement::Block(b) => self.for_loops(b, out),
+                Statement::If { accept, reject, .. } => {
+                    self.for_loops(accept, out);
+                    self.for_loops(reject, out);
+                }
+                Statement::Switch { cases, .. } => {
+                    for c in cases {
+                        self.for_loops(&c.body, out);
+                    }
+                }
+                Statement::Loop {
+                    body, continuing, ..
+                } => {
+                    self.for_loops(body, out);
+                    let found = (|| {
+                        let mut cont = continuing
+                            .iter()
+                            .filter(|s| !matches!(s, Statement::Emit(_)));
+                        let Some(Statement::Store { pointer, value }) = cont.next() else {
+                            return None;
+                        };
+                        if cont.next().is_some() {
+                            return None;
+                        }
+                        let v = local(*pointer)?;
+                        let E::Binary {
+                            op: naga::BinaryOperator::Add,
+                            left,
+                            right,
+                        } = self.fun.expressions[*value]
+                        else {
+                            return None;
+                        };
+                        let one = matches!(
+                            self.fun.expressions[right],
+                            E::Literal(
+                                naga::Literal::U32(1)
+                                    | naga::Literal::I32(1)
+                                    | naga::Literal::AbstractInt(1)
+                            )
+                        );
+                        if loaded(left) != Some(v) || !one {
+                            return None;
+                        }
+                        let first = body.iter().find(|s| !matches!(s, Statement::Emit(_)))?;
+                        let Statement::If {
+                            condition,
+                            accept,
+                            reject,
+                        } = first
+                        else {
+                            return None;
+                        };
+                        if !accept.is_empty()
+                            || !matches!(reject.iter().next(), Some(Statement::Break))
+                            || reject.len() != 1
+                        {
+                            return None;
+                        }
+                        let E::Binary { op, left, .. } = self.fun.expressions[*condition] else {
+                            return None;
+                        };
+                        let inclusive = match op {
+                            naga::BinaryOperator::Less => false,
+                            naga::BinaryOperator::LessEqual => true,
+                            _ => return None,
+                        };
+                        if loaded(left) != Some(v) {
+                            return None;
+                        }
+                        Some(ForLoop {
+                            var: v,
+                            condition: *condition,
+                            inclusive,
+                            step: *value,
+                        })
+                    })();
+                    out.extend(found);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// The synthesized `start..end` of a `for` loop variable that nothing
+    /// but the loop's own `i++` assigns; spanned by the loop's condition.
+    fn for_range(
+        &mut self,
+        v: Handle<naga::LocalVariable>,
+        s: &Stores,
+        loops: &[ForLoop],
+    ) -> Option<ExprId> {
+        let l = loops.iter().find(|l| l.var == v)?;
+        let init = self.fun.local_variables[v].init?;
+        if s.partial || s.values.as_slice() != [init, l.step] {
+            return None;
+        }
+        let cond = *self.first.get(&l.condition)?;
+        let ExprKind::Binary(_, _, end) = self.b.function.exprs[cond].kind else {
+            return None;
+        };
+        let span = self.naga_span(l.condition)?;
+        let start = match self.first.get(&init) {
+            Some(&id) => id,
+            None => {
+                let at = self.naga_span(init)?;
+                self.lower_full(init, at)
+            }
+        };
+        let range = self.b.push(
+            ExprKind::Range {
+                start: Some(start),
+                end: Some(end),
+                inclusive: l.inclusive,
+            },
+            span,
+            Ty::UNKNOWN,
+        );
+        Some(range)
     }
 
     /// Lowers `h` itself (not as a use of a named value).
