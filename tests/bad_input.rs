@@ -231,3 +231,40 @@ fn panic_is_caught_named_and_exits_2() {
     assert!(all.contains("rust: 1 analysed, 1 skipped"), "{all}");
     assert_run_went_on(&o);
 }
+
+/// Long operator chains have no brackets to count: they must be analysed,
+/// not skipped, and without a stack overflow or quadratic blow-up (this test
+/// asserts completion and the result; speed is the benchmark's business).
+#[test]
+fn long_operator_chains_are_analysed() {
+    let d = tempfile::tempdir().unwrap();
+    let n = 100_000;
+    let chains = [
+        (
+            "sum.rs",
+            format!("fn f() -> i32 {{ {} }}\n", vec!["1"; n].join(" + ")),
+        ),
+        (
+            "neg.rs",
+            format!("fn f() -> i32 {{ {}1 }}\n", "-".repeat(n)),
+        ),
+        (
+            "not.rs",
+            format!("fn f() -> bool {{ {}true }}\n", "!".repeat(n)),
+        ),
+        (
+            "abs.rs",
+            format!("fn f() -> f32 {{ 1.0{} }}\n", ".abs()".repeat(n)),
+        ),
+    ];
+    for (name, text) in &chains {
+        fs::write(d.path().join(name), text).unwrap();
+    }
+    let o = halfpixel(d.path(), &["check", "--statistics"], &[]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert!(
+        all_output(&o).contains("rust: 4 analysed, 0 skipped"),
+        "{}",
+        all_output(&o)
+    );
+}

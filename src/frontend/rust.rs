@@ -302,6 +302,28 @@ impl Lowerer {
         byte_span(node.span(), self.offset)
     }
 
+    fn tok(&self, span: proc_macro2::Span) -> Span {
+        byte_span(span, self.offset)
+    }
+
+    /// The span of an already lowered expression.
+    fn at(&self, id: ExprId) -> Span {
+        self.b.function.exprs[id].span
+    }
+
+    fn join(&self, a: Span, b: Span) -> Span {
+        Span::new(a.start.min(b.start), a.end.max(b.end))
+    }
+
+    fn join_all(&self, first: Span, ids: &[ExprId]) -> Span {
+        ids.iter().fold(first, |s, &id| self.join(s, self.at(id)))
+    }
+
+    /// The callee of a call: a path is small; anything else is spanned whole.
+    fn span_of_callee(&self, func: &syn::Expr) -> Span {
+        self.span(func)
+    }
+
     fn lookup(&self, name: &str) -> Option<BindingId> {
         self.scopes
             .iter()
@@ -502,10 +524,16 @@ impl Lowerer {
 
     fn expr(&mut self, e: &syn::Expr) -> ExprId {
         use syn::Expr as E;
-        let span = self.span(e);
+        // Spans are joined from the children's spans and the node's own
+        // tokens: `Spanned::span` walks the whole subtree, which is
+        // quadratic on long operator chains.
         match e {
-            E::Lit(l) => self.lit(&l.lit, span),
+            E::Lit(l) => {
+                let span = self.tok(l.lit.span());
+                self.lit(&l.lit, span)
+            }
             E::Path(p) => {
+                let span = self.span(p);
                 if p.qself.is_none() && p.path.segments.len() == 1 {
                     let name = p.path.segments[0].ident.to_string();
                     if let Some(b) = self.lookup(&name) {
@@ -518,14 +546,16 @@ impl Lowerer {
             }
             E::Paren(p) => {
                 let inner = self.expr(&p.expr);
+                let span = self.tok(p.paren_token.span.join());
                 let ty = self.ty(inner);
                 self.push(ExprKind::Paren(inner), span, ty)
             }
             E::Group(g) => self.expr(&g.expr),
-            E::Binary(bin) => self.binary(bin, span),
+            E::Binary(bin) => self.binary(bin),
             E::Unary(u) => {
                 let inner = self.expr(&u.expr);
                 let ty = self.ty(inner);
+                let span = self.join(self.span(&u.op), self.at(inner));
                 match u.op {
                     syn::UnOp::Neg(_) => {
                         let ty = match ty.scalar {
@@ -544,10 +574,12 @@ impl Lowerer {
             E::Cast(c) => {
                 let inner = self.expr(&c.expr);
                 let ty = type_of(&c.ty);
+                let span = self.join(self.at(inner), self.span(&*c.ty));
                 self.push(ExprKind::Cast(inner), span, ty)
             }
             E::Field(f) => {
                 let base = self.expr(&f.base);
+                let span = self.join(self.at(base), self.span(&f.member));
                 let name = match &f.member {
                     syn::Member::Named(i) => i.to_string(),
                     syn::Member::Unnamed(i) => i.index.to_string(),
@@ -563,8 +595,12 @@ impl Lowerer {
                 };
                 self.push(ExprKind::Field(base, name), span, ty)
             }
-            E::MethodCall(m) => self.method(m, span),
+            E::MethodCall(m) => self.method(m),
             E::Call(c) => {
+                let span = self.join(
+                    self.span_of_callee(&c.func),
+                    self.tok(c.paren_token.span.join()),
+                );
                 let name = match &*c.func {
                     E::Path(p) => path_name(&p.path),
                     _ => String::new(),
@@ -586,12 +622,17 @@ impl Lowerer {
             E::Index(i) => {
                 let base = self.expr(&i.expr);
                 let index = self.expr(&i.index);
+                let span = self.join(self.at(base), self.tok(i.bracket_token.span.join()));
                 self.push(ExprKind::Index(base, index), span, Ty::UNKNOWN)
             }
             E::Range(r) => {
                 let start = r.start.as_ref().map(|s| self.expr(s));
                 let end = r.end.as_ref().map(|s| self.expr(s));
                 let inclusive = matches!(r.limits, syn::RangeLimits::Closed(_));
+                let mut span = self.span(&r.limits);
+                for part in start.iter().chain(end.iter()) {
+                    span = self.join(span, self.at(*part));
+                }
                 let ty = start.or(end).map(|i| self.ty(i)).unwrap_or(Ty::UNKNOWN);
                 self.push(
                     ExprKind::Range {
@@ -606,19 +647,23 @@ impl Lowerer {
             E::Assign(a) => {
                 let lhs = self.expr(&a.left);
                 let rhs = self.expr(&a.right);
+                let span = self.join(self.at(lhs), self.at(rhs));
                 self.mark_mutated(lhs);
                 self.push(ExprKind::Assign(BinOp::Other, lhs, rhs), span, Ty::UNKNOWN)
             }
             E::Tuple(t) => {
                 let ids = self.exprs(t.elems.iter());
+                let span = self.tok(t.paren_token.span.join());
                 self.push(ExprKind::Call("(tuple)".into(), ids), span, Ty::UNKNOWN)
             }
             E::Array(a) => {
                 let ids = self.exprs(a.elems.iter());
+                let span = self.tok(a.bracket_token.span.join());
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::Reference(r) => {
                 let inner = self.expr(&r.expr);
+                let span = self.join(self.tok(r.and_token.span), self.at(inner));
                 if r.mutability.is_some() {
                     self.mark_mutated(inner);
                 }
@@ -627,37 +672,61 @@ impl Lowerer {
             }
             E::Block(b) => {
                 let ids = self.block(&b.block);
+                let span = self.tok(b.block.brace_token.span.join());
                 let ty = ids.last().map(|&i| self.ty(i)).unwrap_or(Ty::UNKNOWN);
                 self.push(ExprKind::Other(ids), span, ty)
             }
             E::Unsafe(b) => {
                 let ids = self.block(&b.block);
+                let span = self.join(
+                    self.tok(b.unsafe_token.span),
+                    self.tok(b.block.brace_token.span.join()),
+                );
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::If(i) => {
                 let mut ids = vec![self.expr(&i.cond)];
                 ids.extend(self.block(&i.then_branch));
+                let mut span = self.join(
+                    self.tok(i.if_token.span),
+                    self.tok(i.then_branch.brace_token.span.join()),
+                );
                 if let Some((_, els)) = &i.else_branch {
-                    ids.push(self.expr(els));
+                    let els = self.expr(els);
+                    span = self.join(span, self.at(els));
+                    ids.push(els);
                 }
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::Let(l) => {
                 let init = self.expr(&l.expr);
+                let span = self.join(self.tok(l.let_token.span), self.at(init));
                 self.bind_opaque(&l.pat);
                 self.push(ExprKind::Other(vec![init]), span, Ty::UNKNOWN)
             }
             E::While(w) => self.with_scope(|this| {
+                let span = this.join(
+                    this.tok(w.while_token.span),
+                    this.tok(w.body.brace_token.span.join()),
+                );
                 let mut ids = vec![this.expr(&w.cond)];
                 ids.extend(this.block(&w.body));
                 this.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }),
             E::Loop(l) => {
                 let ids = self.block(&l.body);
+                let span = self.join(
+                    self.tok(l.loop_token.span),
+                    self.tok(l.body.brace_token.span.join()),
+                );
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::ForLoop(f) => {
                 let iter = self.expr(&f.expr);
+                let span = self.join(
+                    self.tok(f.for_token.span),
+                    self.tok(f.body.brace_token.span.join()),
+                );
                 self.with_scope(|this| {
                     let origins = this.iteration_origins(iter);
                     let elem_ty = this.iteration_type(iter);
@@ -668,6 +737,10 @@ impl Lowerer {
                 })
             }
             E::Match(m) => {
+                let span = self.join(
+                    self.tok(m.match_token.span),
+                    self.tok(m.brace_token.span.join()),
+                );
                 let mut ids = vec![self.expr(&m.expr)];
                 for arm in &m.arms {
                     self.with_scope(|this| {
@@ -677,24 +750,29 @@ impl Lowerer {
                 }
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
-            E::Closure(c) => self.closure(c, span, None),
+            E::Closure(c) => self.closure(c, None),
             E::Return(r) => {
-                let ids = r.expr.iter().map(|e| self.expr(e)).collect();
+                let ids: Vec<ExprId> = r.expr.iter().map(|e| self.expr(e)).collect();
+                let span = self.join_all(self.tok(r.return_token.span), &ids);
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::Break(b) => {
-                let ids = b.expr.iter().map(|e| self.expr(e)).collect();
+                let ids: Vec<ExprId> = b.expr.iter().map(|e| self.expr(e)).collect();
+                let span = self.join_all(self.tok(b.break_token.span), &ids);
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::Try(t) => {
                 let inner = self.expr(&t.expr);
+                let span = self.join(self.at(inner), self.tok(t.question_token.span));
                 self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN)
             }
             E::Await(a) => {
                 let inner = self.expr(&a.base);
+                let span = self.join(self.at(inner), self.tok(a.await_token.span));
                 self.push(ExprKind::Other(vec![inner]), span, Ty::UNKNOWN)
             }
             E::Struct(s) => {
+                let span = self.join(self.span(&s.path), self.tok(s.brace_token.span.join()));
                 let mut ids: Vec<ExprId> = s.fields.iter().map(|f| self.expr(&f.expr)).collect();
                 if let Some(rest) = &s.rest {
                     ids.push(self.expr(rest));
@@ -703,13 +781,20 @@ impl Lowerer {
             }
             E::Repeat(r) => {
                 let ids = vec![self.expr(&r.expr), self.expr(&r.len)];
+                let span = self.tok(r.bracket_token.span.join());
                 self.push(ExprKind::Other(ids), span, Ty::UNKNOWN)
             }
             E::Macro(m) => match self.mac(&m.mac) {
                 Some(id) => id,
-                None => self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN),
+                None => {
+                    let span = self.span(&m.mac);
+                    self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN)
+                }
             },
-            _ => self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN),
+            _ => {
+                let span = self.span(e);
+                self.push(ExprKind::Other(vec![]), span, Ty::UNKNOWN)
+            }
         }
     }
 
@@ -745,10 +830,11 @@ impl Lowerer {
         }
     }
 
-    fn binary(&mut self, bin: &syn::ExprBinary, span: Span) -> ExprId {
+    fn binary(&mut self, bin: &syn::ExprBinary) -> ExprId {
         use syn::BinOp as B;
         let lhs = self.expr(&bin.left);
         let rhs = self.expr(&bin.right);
+        let span = self.join(self.at(lhs), self.at(rhs));
         let (op, assign) = match bin.op {
             B::Add(_) => (BinOp::Add, false),
             B::Sub(_) => (BinOp::Sub, false),
@@ -798,8 +884,9 @@ impl Lowerer {
         self.push(ExprKind::Binary(op, lhs, rhs), span, ty)
     }
 
-    fn method(&mut self, m: &syn::ExprMethodCall, span: Span) -> ExprId {
+    fn method(&mut self, m: &syn::ExprMethodCall) -> ExprId {
         let recv = self.expr(&m.receiver);
+        let span = self.join(self.at(recv), self.tok(m.paren_token.span.join()));
         let name = m.method.to_string();
         let recv_ty = self.ty(recv);
         let mut args = Vec::new();
@@ -807,7 +894,7 @@ impl Lowerer {
             let id = match arg {
                 syn::Expr::Closure(c) => {
                     let source = self.closure_source(recv, &name);
-                    self.closure(c, self.span(c), source)
+                    self.closure(c, source)
                 }
                 other => self.expr(other),
             };
@@ -853,7 +940,7 @@ impl Lowerer {
         ITEM_METHODS.contains(&method).then_some(recv)
     }
 
-    fn closure(&mut self, c: &syn::ExprClosure, span: Span, source: Option<ExprId>) -> ExprId {
+    fn closure(&mut self, c: &syn::ExprClosure, source: Option<ExprId>) -> ExprId {
         self.with_scope(|this| {
             let first = this.b.function.bindings.len();
             // `map_init`/`for_each_with` closures take an extra leading argument.
@@ -870,6 +957,8 @@ impl Lowerer {
             }
             let params = (first..this.b.function.bindings.len()).collect();
             let body = this.expr(&c.body);
+            let start = c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span);
+            let span = this.join(this.tok(start), this.at(body));
             this.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
         })
     }
