@@ -34,7 +34,9 @@ use crate::{FileReport, Problem, RuleFilter};
 
 /// Stack size of the linting threads: deep but legal nesting must not
 /// overflow the stack.
-pub const STACK_SIZE: usize = 256 << 20;
+/// (1 GiB of address space: pages are only committed as they are used;
+/// debug builds of syn need several KiB per level of unary nesting.)
+pub const STACK_SIZE: usize = 1 << 30;
 
 /// Bracket nesting beyond which a file is not parsed but reported as too
 /// deeply nested.

@@ -215,7 +215,7 @@ fn syn_parses(text: &str) -> Result<(), String> {
     let owned = text.to_owned();
     std::thread::Builder::new()
         .name("halfpixel-reparse".into())
-        .stack_size(256 << 20)
+        .stack_size(crate::driver::STACK_SIZE)
         .spawn(move || {
             syn::parse_file(&owned).map(drop).map_err(|e| {
                 let lc = e.span().start();
