@@ -42,3 +42,8 @@ pub fn resize_nearest(src: &GrayImage, dst_w: u32, dst_h: u32) -> GrayImage {
     }
     dst
 }
+
+pub fn nearest_vec(img: &GrayImage, uv: glam::Vec2, size: glam::UVec2) -> u8 {
+    let p = (uv * size.as_vec2()).round().as_uvec2().min(size - 1); //~ round-to-pixel
+    img.get_pixel(p.x, p.y).0[0]
+}

@@ -62,3 +62,16 @@ pub fn shade(hit: &Hit, tex: &[[u8; 4]], tex_width: usize, tex_height: usize) ->
     let ty = ((1.0 - hit.v) * tex_height as f32) as usize; //~ unclamped-texel-index
     tex[ty * tex_width + tx]
 }
+
+pub fn sample_vec(img: &image::GrayImage, uv: glam::Vec2, size: glam::UVec2) -> u8 {
+    let p = (uv * size.as_vec2()).as_uvec2(); //~ unclamped-texel-index
+    img.get_pixel(p.x, p.y).0[0]
+}
+
+pub fn scanline_texture(dst: &mut [u32], width: usize, tex: &[u32], tex_w: usize, u0: f32, du: f32) {
+    for x in 0..width {
+        let u = u0 + du * x as f32;
+        let tx = (u * tex_w as f32) as usize;
+        dst[x] = tex[tx.min(tex_w - 1)];
+    }
+}

@@ -1335,6 +1335,9 @@ impl<'a> Analysis<'a> {
                     BinOp::Add | BinOp::Sub | BinOp::Mul if !self.f.exprs[p].ty.is_float() => {}
                     _ => return,
                 },
+                // `p.x` of an integer vector index `p`
+                ExprKind::Field(_, comp)
+                    if matches!(comp.as_str(), "x" | "y" | "z" | "0" | "1") => {}
                 ExprKind::Index(_, idx) if *idx == id => {
                     out.push(IndexUse {
                         site: p,

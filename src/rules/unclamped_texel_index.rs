@@ -113,6 +113,16 @@ fn fix(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled) -> Option<Fix> {
     let text = a.text(id);
     let extent_text = a.text(s.extent.expr);
     let edits = match ctx.language() {
+        Language::Rust if !text.contains(" as ") => {
+            // `v.as_uvec2()`: clamp the vector against an integer extent vector.
+            if !a.f.exprs[s.extent.expr].ty.is_int() {
+                return None;
+            }
+            vec![Edit {
+                span: Span::new(span.end, span.end),
+                replacement: format!(".min({} - 1)", paren_if_needed(extent_text)),
+            }]
+        }
         Language::Rust => {
             let target = text.rsplit(" as ").next()?.trim();
             if !target.chars().all(|c| c.is_ascii_alphanumeric()) || !text.contains(" as ") {
