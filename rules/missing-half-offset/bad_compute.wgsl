@@ -27,3 +27,11 @@ fn rays(@builtin(global_invocation_id) id: vec3<u32>) {
     let u = f32(id.x) * inv_w; //~ missing-half-offset
     textureStore(output, vec2<i32>(id.xy), vec4<f32>(p, u, 1.0));
 }
+
+@compute @workgroup_size(8, 8)
+fn tiles(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_id) lid: vec3<u32>) {
+    let dims = textureDimensions(output);
+    let p = wid.xy * 8u + lid.xy;
+    let uv = vec2<f32>(p) / vec2<f32>(dims); //~ missing-half-offset
+    textureStore(output, vec2<i32>(p), vec4<f32>(uv, 0.0, 1.0));
+}

@@ -194,6 +194,26 @@ impl<'a> Analysis<'a> {
                     width: 2,
                 })
             }
+            // `workgroup_id.xy * 8u + local_invocation_id.xy`: a global
+            // invocation index built by hand.
+            ExprKind::Binary(BinOp::Add, l, r) if e.ty.is_int() => {
+                let local = self.index_at(*r, depth + 1)?;
+                let group = match self.kind(self.unparen(*l)) {
+                    ExprKind::Binary(BinOp::Mul, g, n) if self.literal(*n).is_some() => *g,
+                    ExprKind::Binary(BinOp::Mul, n, g) if self.literal(*n).is_some() => *g,
+                    _ => return None,
+                };
+                let group = self.index_at(group, depth + 1)?;
+                let is_invocation = |i: &Index| {
+                    self.index_binding(i.expr).is_some_and(|b| {
+                        self.binding(b).origin == Origin::Builtin(Builtin::InvocationId)
+                    })
+                };
+                if !is_invocation(&local) || !is_invocation(&group) || local.width != group.width {
+                    return None;
+                }
+                Some(Index { expr: id, ..local })
+            }
             _ => None,
         }
     }
