@@ -1,7 +1,7 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
 use crate::model::evidence::{Analysis, Extent, IndexUse, NormCoord};
-use crate::model::{BinOp, ExprId, ExprKind};
+use crate::model::{BinOp, ExprId, ExprKind, Origin, Stage};
 use crate::source::{Language, Span};
 
 pub const RULE: Rule = Rule {
@@ -25,6 +25,10 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(found) = scaled_coordinate(&a, *inner) else {
                 continue;
             };
+            if f.stage == Some(Stage::Fragment) && is_stage_input(&a, found.coord_factor, 0) {
+                // interpolated at pixel centers: never exactly 1.0
+                continue;
+            }
             let uses = a.index_uses(id);
             let Some(used) = uses.iter().find(|u| !u.clamped) else {
                 continue;
@@ -39,6 +43,7 @@ struct Scaled {
     extent_factor: ExprId,
     extent: Extent,
     coord: Label,
+    coord_factor: ExprId,
 }
 
 /// `u * w`, `(u * w).floor()`, `floor(u * w)`: a texture coordinate in
@@ -72,16 +77,18 @@ fn scaled_coordinate(a: &Analysis, id: ExprId) -> Option<Scaled> {
             return None;
         } else {
             match a.norm_coord(n)? {
-                NormCoord::Normalized(label) => coord = Some(label),
+                NormCoord::Normalized(label) => coord = Some((n, label)),
                 NormCoord::Wrapped => return None,
             }
         }
     }
     let (extent_factor, extent) = extent?;
+    let (coord_factor, coord) = coord?;
     Some(Scaled {
         extent_factor,
         extent,
-        coord: coord?,
+        coord,
+        coord_factor,
     })
 }
 
@@ -195,4 +202,23 @@ fn declared_as(a: &Analysis, extent: ExprId, target: &str) -> bool {
         r.strip_prefix(target)
             .is_some_and(|after| !after.starts_with(|c: char| c.is_alphanumeric() || c == '_'))
     })
+}
+
+/// A fragment-stage input read as is (`in.uv`, `@location(0) uv`, through
+/// swizzles and plain copies).
+fn is_stage_input(a: &Analysis, id: ExprId, depth: usize) -> bool {
+    if depth > 8 {
+        return false;
+    }
+    match a.kind(a.strip(id)) {
+        ExprKind::Field(base, _) => is_stage_input(a, *base, depth + 1),
+        ExprKind::Var(b) => match a.binding(*b).origin {
+            Origin::Param => true,
+            Origin::Let { .. } => a
+                .let_init(*b)
+                .is_some_and(|init| is_stage_input(a, init, depth + 1)),
+            _ => false,
+        },
+        _ => false,
+    }
 }
