@@ -36,3 +36,30 @@ pub fn dpi_width(width: u32, dpi_scale: f32) -> u32 {
 pub fn line_x(u: f32, width: f32) -> f32 {
     (u * width).round() + 0.5
 }
+
+// image's `interpolate_nearest`: coordinates in [0, w - 1] put pixel
+// centers on integers, so rounding is that convention's nearest pixel.
+pub fn interpolate_nearest(img: &image::GrayImage, x: f32, y: f32) -> Option<image::Luma<u8>> {
+    let (w, h) = img.dimensions();
+    if !(0.0..=((w - 1) as f32)).contains(&x) || !(0.0..=((h - 1) as f32)).contains(&y) {
+        return None;
+    }
+    Some(*img.get_pixel(x.round() as u32, y.round() as u32))
+}
+
+// resvg-style displacement map: an integer index plus a displacement in
+// pixels; both are in index units, so rounding picks the nearest pixel.
+pub fn displace(src: &[u8], width: usize, x: usize, y: usize, dx: f32, dy: f32, scale: f32) -> u8 {
+    let ox = (x as f32 + dx * scale).round() as usize;
+    let oy = (y as f32 + dy * scale).round() as usize;
+    src[oy.min(width - 1) * width + ox.min(width - 1)]
+}
+
+pub fn clip_rect(clip_x: f32, clip_y: f32, clip_w: f32, clip_h: f32) -> [i32; 4] {
+    [
+        clip_x.round() as i32,
+        clip_y.round() as i32,
+        (clip_x + clip_w).round() as i32,
+        (clip_y + clip_h).round() as i32,
+    ]
+}
