@@ -235,7 +235,14 @@ fn is_one(a: &Analysis, id: ExprId) -> bool {
     if a.is_literal(id, 1.0) {
         return true;
     }
-    matches!(a.kind(a.unparen(id)), ExprKind::Name(n) if n.ends_with("::ONE"))
+    match a.kind(a.unparen(id)) {
+        ExprKind::Name(n) => n.ends_with("::ONE"),
+        // WGSL `vec2<u32>(1u)`, `vec2(1u, 1u)`, glam `UVec2::splat(1)`.
+        ExprKind::Call(name, args) if is_vector_constructor(name) && !args.is_empty() => {
+            args.iter().all(|&x| a.is_literal(x, 1.0))
+        }
+        _ => false,
+    }
 }
 
 /// Expressions that can stand where a parenthesized expression stood.
