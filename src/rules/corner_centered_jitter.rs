@@ -227,6 +227,14 @@ fn random_offset(a: &Analysis, id: ExprId, depth: usize) -> Option<Jitter> {
             via: Vec::new(),
         });
     }
+    if let Some(s) = shader_random(a, id) {
+        return Some(Jitter {
+            mean: 0.5,
+            span: a.span(s),
+            edits: None,
+            via: Vec::new(),
+        });
+    }
     let s = a.unparen(id);
     match a.kind(s) {
         ExprKind::Var(b) => {
@@ -295,6 +303,58 @@ fn random_offset(a: &Analysis, id: ExprId, depth: usize) -> Option<Jitter> {
         }
         _ => None,
     }
+}
+
+/// A shader's uniform random helper, which takes its state or a seed:
+/// `rand(&state)`, `random_float(&seed)`, `rand_f32(&rng)`, `hash2(p)`,
+/// `hash22(p)`. Only calls whose float type the front end knows (WGSL's
+/// validator), and not samplers of other distributions (`random_in_unit_disk`,
+/// `rand_normal`, `random_range`).
+fn shader_random(a: &Analysis, id: ExprId) -> Option<ExprId> {
+    let id = a.unparen(id);
+    let ExprKind::Call(name, args) = a.kind(id) else {
+        return None;
+    };
+    if args.is_empty() || !a.f.exprs[id].ty.is_float() || is_vector_constructor(name) {
+        return None;
+    }
+    let name = name
+        .rsplit("::")
+        .next()
+        .unwrap_or(name)
+        .to_ascii_lowercase();
+    let hash = name.strip_prefix("hash").is_some_and(|rest| {
+        rest.chars()
+            .all(|c| c.is_ascii_digit() || c == 'd' || c == 'f')
+    });
+    let random = ["rand", "random", "rnd", "frand"]
+        .iter()
+        .any(|p| name == *p || name.strip_prefix(p).is_some_and(|r| r.starts_with('_')))
+        && !name.split('_').any(|w| {
+            matches!(
+                w,
+                "in" | "on"
+                    | "unit"
+                    | "sphere"
+                    | "disk"
+                    | "disc"
+                    | "hemisphere"
+                    | "dir"
+                    | "direction"
+                    | "normal"
+                    | "gauss"
+                    | "gaussian"
+                    | "cosine"
+                    | "range"
+                    | "int"
+                    | "uint"
+                    | "u32"
+                    | "i32"
+                    | "bool"
+                    | "signed"
+            )
+        });
+    (hash || random).then_some(id)
 }
 
 /// The edit that deletes the literal term `lit` with its operator.
