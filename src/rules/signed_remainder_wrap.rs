@@ -424,24 +424,40 @@ fn fix(
             }
         }
         Language::Wgsl => {
-            let d = if atomic(dividend) {
+            // WGSL conversions are calls (`i32(x)`): they need no parentheses.
+            let wgsl_atomic = |e: ExprId| {
+                atomic(e) || matches!(a.kind(e), ExprKind::Cast(_) | ExprKind::Lit { .. })
+            };
+            let d = if wgsl_atomic(dividend) {
                 dtext.to_string()
             } else {
                 format!("({dtext})")
             };
-            let m = if atomic(a.unparen(modulus)) || a.literal(modulus).is_some() {
+            let m = if wgsl_atomic(a.unparen(modulus)) {
                 mtext.to_string()
             } else {
                 format!("({mtext})")
             };
             let value = if ty.is_float() && a.literal(modulus) == Some(1.0) {
-                format!("fract({dtext})")
+                format!("fract({})", a.text(a.unparen(dividend)))
             } else {
                 format!("(({d} % {m}) + {m}) % {m}")
             };
+            // Inside an operator the sum needs parentheses; as a `let`'s
+            // value or a call's argument it does not.
+            let nested = a.f.parent(id).is_some_and(|p| {
+                matches!(
+                    a.kind(p),
+                    ExprKind::Binary(..)
+                        | ExprKind::Neg(_)
+                        | ExprKind::Field(..)
+                        | ExprKind::Index(..)
+                        | ExprKind::Method(..)
+                )
+            });
             if assign {
                 format!("{dtext} = {value}")
-            } else if ty.is_float() && a.literal(modulus) == Some(1.0) {
+            } else if (ty.is_float() && a.literal(modulus) == Some(1.0)) || !nested {
                 value
             } else {
                 format!("({value})")
