@@ -471,6 +471,22 @@ impl<'a> Analysis<'a> {
         id
     }
 
+    /// Every outermost float product/quotient chain of the function, once.
+    pub fn product_roots(&self) -> Vec<ExprId> {
+        let mut roots: Vec<ExprId> = self
+            .f
+            .ids()
+            .filter(|&id| {
+                matches!(self.kind(id), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))
+                    && !self.f.exprs[id].ty.is_int()
+            })
+            .map(|id| self.product_root(id))
+            .collect();
+        roots.sort_unstable();
+        roots.dedup();
+        roots
+    }
+
     fn same_shape_float(&self, id: ExprId) -> bool {
         !self.f.exprs[id].ty.is_int()
     }

@@ -1,9 +1,7 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Level};
 use crate::model::evidence::{apply_chain, Analysis, Mapping};
-use crate::model::{BinOp, ExprKind};
 use crate::source::Span;
-use std::collections::HashSet;
 
 pub const RULE: Rule = Rule {
     id: "missing-half-offset",
@@ -16,17 +14,7 @@ pub const RULE: Rule = Rule {
 fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
     for f in ctx.functions() {
         let a = Analysis::new(f, ctx.source);
-        let mut roots = HashSet::new();
-        for id in f.ids() {
-            if !matches!(a.kind(id), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))
-                || f.exprs[id].ty.is_int()
-            {
-                continue;
-            }
-            let root = a.product_root(id);
-            if !roots.insert(root) {
-                continue;
-            }
+        for root in a.product_roots() {
             let Some(m) = a.mapping(root, &|a, n| a.index(n)) else {
                 continue;
             };
