@@ -190,7 +190,7 @@ impl Collector {
     ) {
         let _ = attrs;
         let mut lowerer = Lowerer {
-            b: FunctionBuilder::new(name, None),
+            b: FunctionBuilder::new(name, crate::source::Language::Rust, None),
             scopes: vec![Vec::new()],
             offset: self.offset,
         };

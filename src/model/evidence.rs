@@ -61,6 +61,12 @@ impl<'a> Analysis<'a> {
         Analysis { f, src }
     }
 
+    /// The language of the function (not of the file: WGSL may be embedded
+    /// in Rust), for fixes whose spelling differs.
+    pub fn language(&self) -> crate::source::Language {
+        self.f.language
+    }
+
     pub fn text(&self, id: ExprId) -> &'a str {
         self.src.slice(self.f.exprs[id].span)
     }

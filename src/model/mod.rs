@@ -8,7 +8,7 @@
 
 pub mod evidence;
 
-use crate::source::Span;
+use crate::source::{Language, Span};
 
 pub type ExprId = usize;
 pub type BindingId = usize;
@@ -186,9 +186,12 @@ pub enum Stage {
     Compute,
 }
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Function {
     pub name: String,
+    /// The language the function is written in: WGSL embedded in a Rust
+    /// string literal lowers to WGSL functions of a Rust file.
+    pub language: Language,
     pub stage: Option<Stage>,
     pub exprs: Vec<Expr>,
     pub bindings: Vec<Binding>,
@@ -244,18 +247,19 @@ pub struct Model {
 
 /// Builds a [`Function`] bottom-up: children are pushed before their parent,
 /// and the parent link is filled in when the parent is pushed.
-#[derive(Default)]
 pub struct FunctionBuilder {
     pub function: Function,
 }
 
 impl FunctionBuilder {
-    pub fn new(name: impl Into<String>, stage: Option<Stage>) -> Self {
+    pub fn new(name: impl Into<String>, language: Language, stage: Option<Stage>) -> Self {
         FunctionBuilder {
             function: Function {
                 name: name.into(),
+                language,
                 stage,
-                ..Function::default()
+                exprs: Vec::new(),
+                bindings: Vec::new(),
             },
         }
     }

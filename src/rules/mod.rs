@@ -5,7 +5,7 @@
 
 use crate::diagnostic::{Diagnostic, Level};
 use crate::model::{Function, Model};
-use crate::source::{Language, SourceFile};
+use crate::source::SourceFile;
 
 mod corner_aligned_extent;
 mod corner_centered_jitter;
@@ -26,10 +26,6 @@ pub struct Context<'a> {
 impl<'a> Context<'a> {
     pub fn functions(&self) -> impl Iterator<Item = &'a Function> {
         self.model.functions.iter()
-    }
-
-    pub fn language(&self) -> Language {
-        self.source.language
     }
 }
 

@@ -34,7 +34,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(used) = uses.first() else {
                 continue;
             };
-            out.push(diagnostic(ctx, &a, id, form, coord, evidence, used));
+            out.push(diagnostic(&a, id, form, coord, evidence, used));
         }
     }
 }
@@ -242,7 +242,6 @@ fn is_scale(a: &Analysis, id: ExprId) -> bool {
 }
 
 fn diagnostic(
-    ctx: &Context,
     a: &Analysis,
     id: ExprId,
     form: Form,
@@ -288,7 +287,7 @@ fn diagnostic(
                 // `(fx + 0.5) as usize` → `fx as usize`
                 edits[0].span = a.span(p);
             }
-            if signed_cast && ctx.language() == Language::Rust {
+            if signed_cast && a.language() == Language::Rust {
                 // `(p + 0.5) as i32` → `(p).floor() as i32`: truncation is
                 // not floor below zero.
                 let paren = a.f.parent(add).filter(|&p| matches!(a.kind(p), ExprKind::Paren(_)));

@@ -46,7 +46,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             }
             out.push(diagnostic(
                 &a,
-                ctx.language(),
+                a.language(),
                 id,
                 dividend,
                 modulus,

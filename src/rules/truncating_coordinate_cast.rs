@@ -28,7 +28,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(found) = tile_coordinate(&a, *inner) else {
                 continue;
             };
-            out.push(diagnostic(ctx, &a, id, *inner, found));
+            out.push(diagnostic(&a, id, *inner, found));
         }
     }
 }
@@ -263,12 +263,12 @@ fn clamped_at_zero(a: &Analysis, id: ExprId) -> bool {
     }
 }
 
-fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, value: ExprId, found: Found) -> Diagnostic {
+fn diagnostic(a: &Analysis, id: ExprId, value: ExprId, found: Found) -> Diagnostic {
     let value_text = a.text(value);
     let tile_text = a.text(found.tile);
     let message = format!("coordinate `{value_text}` is truncated toward zero instead of floored");
     let span = a.span(value);
-    let edits = match ctx.language() {
+    let edits = match a.language() {
         Language::Rust => vec![Edit {
             span: Span::new(span.end, span.end),
             replacement: ".floor()".into(),

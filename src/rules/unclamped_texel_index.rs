@@ -33,7 +33,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(used) = uses.iter().find(|u| !u.clamped) else {
                 continue;
             };
-            out.push(diagnostic(ctx, &a, id, &found, used));
+            out.push(diagnostic(&a, id, &found, used));
         }
     }
 }
@@ -92,7 +92,7 @@ fn scaled_coordinate(a: &Analysis, id: ExprId) -> Option<Scaled> {
     })
 }
 
-fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled, used: &IndexUse) -> Diagnostic {
+fn diagnostic(a: &Analysis, id: ExprId, s: &Scaled, used: &IndexUse) -> Diagnostic {
     let extent_text = a.text(s.extent.expr);
     let cast_text = a.text(id);
     let message = format!("texel index `{cast_text}` is not clamped to `{extent_text} - 1`");
@@ -107,7 +107,7 @@ fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled, used: &IndexU
         .with_note(format!(
             "for `{extent_text} = 1000`: a coordinate of 1.0 gives index 1000, one past the last pixel 999; clamp it to `{extent_text} - 1` (point sampling is `floor(u * w)` clamped to `w - 1`)"
         ));
-    if let Some(fix) = fix(ctx, a, id, s) {
+    if let Some(fix) = fix(a, id, s) {
         d = d.with_fix(fix);
     }
     d
@@ -115,11 +115,11 @@ fn diagnostic(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled, used: &IndexU
 
 /// `(u * w as f32) as usize` → `((u * w as f32) as usize).min(w as usize - 1)`;
 /// WGSL `u32(x)` → `min(u32(x), u32(w) - 1u)`.
-fn fix(ctx: &Context, a: &Analysis, id: ExprId, s: &Scaled) -> Option<Fix> {
+fn fix(a: &Analysis, id: ExprId, s: &Scaled) -> Option<Fix> {
     let span = a.span(id);
     let text = a.text(id);
     let extent_text = a.text(s.extent.expr);
-    let edits = match ctx.language() {
+    let edits = match a.language() {
         Language::Rust if !text.contains(" as ") => {
             // `v.as_uvec2()`: clamp the vector against an integer extent vector.
             if !a.f.exprs[s.extent.expr].ty.is_int() {

@@ -200,7 +200,7 @@ impl<'a> Lowerer<'a> {
             fun,
             text,
             stage,
-            b: FunctionBuilder::new(name, stage),
+            b: FunctionBuilder::new(name, crate::source::Language::Wgsl, stage),
             types,
             shapes,
             named: HashMap::new(),
