@@ -32,18 +32,31 @@ fn fix_word(fix: FixAvailability) -> &'static str {
 
 fn check_rule_docs(rule: &Rule) -> Vec<String> {
     let mut errors = Vec::new();
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("rules").join(rule.id).join("README.md");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("rules")
+        .join(rule.id)
+        .join("README.md");
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     if on_disk != rule.docs {
-        errors.push(format!("{}: the compiled docs differ from {}", rule.id, path.display()));
+        errors.push(format!(
+            "{}: the compiled docs differ from {}",
+            rule.id,
+            path.display()
+        ));
     }
     let docs = rule.docs;
     if docs.lines().next() != Some(&format!("# {}", rule.id)) {
-        errors.push(format!("{}: the README must start with `# {}`", rule.id, rule.id));
+        errors.push(format!(
+            "{}: the README must start with `# {}`",
+            rule.id, rule.id
+        ));
     }
     let summary = rule.summary();
     if summary.is_empty() || !summary.ends_with('.') || summary.contains("TODO") {
-        errors.push(format!("{}: the summary must be one sentence: {summary:?}", rule.id));
+        errors.push(format!(
+            "{}: the summary must be one sentence: {summary:?}",
+            rule.id
+        ));
     }
     let mut last = 0;
     for section in SECTIONS {
@@ -62,7 +75,10 @@ fn check_rule_docs(rule: &Rule) -> Vec<String> {
     }
     let fix_line = format!("- **Fix:** {}", fix_word(rule.fix));
     if !docs.contains(&fix_line) {
-        errors.push(format!("{}: the docs must have a line starting `{fix_line}`", rule.id));
+        errors.push(format!(
+            "{}: the docs must have a line starting `{fix_line}`",
+            rule.id
+        ));
     }
     errors
 }
@@ -91,8 +107,13 @@ fn every_rule_has_complete_docs() {
 fn readme_rule_table_is_generated_from_the_rule_docs() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md");
     let readme = std::fs::read_to_string(&path).expect("README.md");
-    let start = readme.find(TABLE_START).expect("README has the rules:start marker") + TABLE_START.len();
-    let end = readme.find(TABLE_END).expect("README has the rules:end marker");
+    let start = readme
+        .find(TABLE_START)
+        .expect("README has the rules:start marker")
+        + TABLE_START.len();
+    let end = readme
+        .find(TABLE_END)
+        .expect("README has the rules:end marker");
     let current = readme[start..end].trim();
     let wanted = rule_table();
     if current != wanted.trim() {
@@ -116,7 +137,12 @@ fn explain_prints_the_rule_readme() {
             .unwrap();
         assert!(out.status.success(), "explain {} failed", rule.id);
         let text = String::from_utf8(out.stdout).unwrap();
-        assert_eq!(text.trim(), rule.docs.trim(), "explain {} differs from its README", rule.id);
+        assert_eq!(
+            text.trim(),
+            rule.docs.trim(),
+            "explain {} differs from its README",
+            rule.id
+        );
     }
 }
 
@@ -126,7 +152,10 @@ fn run_halfpixel(args: &[&str]) -> (i32, String) {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+    )
 }
 
 #[test]
@@ -144,7 +173,8 @@ fn the_quick_start_finds_every_rule_in_the_bundled_examples() {
 
 #[test]
 fn the_readme_sample_is_real_output() {
-    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
     let marker = "A finding looks like this:\n\n```\n";
     let start = readme.find(marker).expect("README shows a sample finding") + marker.len();
     let end = start + readme[start..].find("```").unwrap();
