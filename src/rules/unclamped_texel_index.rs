@@ -205,13 +205,17 @@ fn declared_as(a: &Analysis, extent: ExprId, target: &str) -> bool {
 }
 
 /// A fragment-stage input read as is (`in.uv`, `@location(0) uv`, through
-/// swizzles and plain copies).
+/// swizzles, plain copies and the flip `1.0 - v`, which keeps an open
+/// interval open).
 fn is_stage_input(a: &Analysis, id: ExprId, depth: usize) -> bool {
     if depth > 8 {
         return false;
     }
     match a.kind(a.strip(id)) {
         ExprKind::Field(base, _) => is_stage_input(a, *base, depth + 1),
+        ExprKind::Binary(BinOp::Sub, one, v) if a.is_literal(*one, 1.0) => {
+            is_stage_input(a, *v, depth + 1)
+        }
         ExprKind::Var(b) => match a.binding(*b).origin {
             Origin::Param => true,
             Origin::Let { .. } => a
