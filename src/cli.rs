@@ -261,6 +261,10 @@ pub fn run_check(args: &CheckArgs, paths: &[PathBuf], out: &mut dyn Write) -> i3
             return 2;
         }
     };
+    if args.unsafe_fixes && !args.fix && !args.diff {
+        eprintln!("error: --unsafe-fixes needs --fix or --diff");
+        return 2;
+    }
     let fix = if args.diff {
         FixMode::Diff
     } else if args.fix {

@@ -29,7 +29,7 @@ use rayon::prelude::*;
 use crate::emit::{FileOutput, InputError, InputErrorKind};
 use crate::fix::{self, FixOptions};
 use crate::source::{Language, SourceFile};
-use crate::walk::{self, FoundFile};
+use crate::walk::{self, io_message, FoundFile};
 use crate::{FileReport, Problem, RuleFilter};
 
 /// Stack size of the linting threads: deep but legal nesting must not
@@ -301,19 +301,23 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
             });
         }
     }
+    // `#import`s resolve against every shader under the lint roots (and
+    // against nothing left over from an earlier run in this process).
+    let mut library = crate::frontend::wgsl::ShaderLibrary::new();
     if walked.files.iter().any(|f| f.language == Language::Wgsl) {
-        // `#import`s resolve against every shader under the lint roots.
         let roots: Vec<PathBuf> = paths
             .iter()
             .map(|p| match p.is_file() {
-                true => p.parent().map(Path::to_path_buf).unwrap_or_default(),
+                true => p
+                    .parent()
+                    .filter(|d| !d.as_os_str().is_empty())
+                    .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
                 false => p.clone(),
             })
             .collect();
-        crate::frontend::wgsl::set_default_library(std::sync::Arc::new(
-            crate::frontend::wgsl::ShaderLibrary::from_paths(&roots),
-        ));
+        library = crate::frontend::wgsl::ShaderLibrary::from_paths(&roots);
     }
+    crate::frontend::wgsl::set_default_library(std::sync::Arc::new(library));
     run.files = check_files(&walked.files, opts);
     run.files.extend(extra);
     run.files.sort_by(|a, b| a.path.cmp(&b.path));
@@ -494,12 +498,14 @@ fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
                     }
                 }
             }
-            let report = if fixed_text.is_some() || opts.fix == FixMode::Diff {
+            // The report is shown against the text it was made from: the
+            // written file after `--fix`, the file on disk with `--diff`.
+            let report = if fixed_text.is_some() {
                 outcome.report
             } else {
                 lint(source, filter)
             };
-            (clean_report(report), fixed_text, fixes, diff, fix_error)
+            (report, fixed_text, fixes, diff, fix_error)
         }
     };
     if source.language == Language::Rust {
@@ -508,20 +514,8 @@ fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
     out
 }
 
-/// A report from the library, with `unused-suppression` findings dropped
-/// when the file was not fully analysed (a parse error leaves every
-/// suppression looking unused).
-fn clean_report(mut report: FileReport) -> FileReport {
-    if !report.problems.is_empty() {
-        report
-            .diagnostics
-            .retain(|d| d.rule != crate::rules::UNUSED_SUPPRESSION);
-    }
-    report
-}
-
 fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
-    clean_report(crate::lint(source, filter))
+    crate::lint(source, filter)
 }
 
 /// A report for a file nested too deeply to parse safely, or `None`.
@@ -547,14 +541,6 @@ pub fn check_source(source: &SourceFile, filter: &RuleFilter) -> Result<FileRepo
     guarded(&source.path, || {
         nesting_guard(source).unwrap_or_else(|| lint(source, filter))
     })
-}
-
-fn io_message(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file or directory".to_string(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-        _ => e.to_string(),
-    }
 }
 
 thread_local! {

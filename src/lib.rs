@@ -74,7 +74,12 @@ pub fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
     }
     diagnostics.sort_by(|a, b| (a.primary.span, a.rule).cmp(&(b.primary.span, b.rule)));
     diagnostics.dedup_by(|a, b| a.rule == b.rule && a.primary.span == b.primary.span);
-    let diagnostics = suppress::apply(source, diagnostics, filter);
+    let mut diagnostics = suppress::apply(source, diagnostics, filter);
+    if !lowered.problems.is_empty() {
+        // What could not be read may hold the findings a suppression is
+        // for: none of them is reported as unused, and `--fix` removes none.
+        diagnostics.retain(|d| d.rule != rules::UNUSED_SUPPRESSION);
+    }
     FileReport {
         diagnostics,
         problems: lowered.problems,

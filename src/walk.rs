@@ -85,7 +85,7 @@ pub fn skipped_dir_name(name: &str) -> bool {
     name == "target" || (name.starts_with('.') && name != "." && name != "..")
 }
 
-fn io_message(e: &io::Error) -> String {
+pub fn io_message(e: &io::Error) -> String {
     match e.kind() {
         io::ErrorKind::NotFound => "no such file or directory".to_string(),
         io::ErrorKind::PermissionDenied => "permission denied".to_string(),
@@ -99,15 +99,22 @@ pub fn walk(paths: &[PathBuf], excludes: &GlobSet) -> Walked {
     for root in paths {
         walk_one(root, excludes, &mut out);
     }
-    out.files.sort_by(|a, b| a.path.cmp(&b.path));
-    out.files.dedup_by(|a, b| {
-        if a.path == b.path {
-            b.explicit |= a.explicit;
+    // `./src/a.rs` and `src/a.rs` (from `check . src`) are one file: lint
+    // and fix it once.
+    let key = |p: &Path| fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    let mut keyed: Vec<(PathBuf, FoundFile)> =
+        out.files.drain(..).map(|f| (key(&f.path), f)).collect();
+    keyed.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.path.cmp(&b.1.path)));
+    keyed.dedup_by(|a, b| {
+        if a.0 == b.0 {
+            b.1.explicit |= a.1.explicit;
             true
         } else {
             false
         }
     });
+    out.files = keyed.into_iter().map(|(_, f)| f).collect();
+    out.files.sort_by(|a, b| a.path.cmp(&b.path));
     out.errors.sort_by(|a, b| a.path.cmp(&b.path));
     out.errors.dedup_by(|a, b| a.path == b.path);
     out

@@ -268,3 +268,42 @@ fn long_operator_chains_are_analysed() {
         all_output(&o)
     );
 }
+
+/// A file that does not parse may hold the very findings its suppressions
+/// are for: `--fix` must not remove them as unused.
+#[test]
+fn fix_keeps_suppressions_in_a_file_that_does_not_parse() {
+    let d = tempfile::tempdir().unwrap();
+    let text = "fn f(x: u32, width: u32) -> f32 {\n    x as f32 / width as f32 // halfpixel: allow(missing-half-offset) edges\n}\nfn g( {\n";
+    fs::write(d.path().join("broken.rs"), text).unwrap();
+    let wgsl = "// halfpixel: allow(double-half-offset) on purpose\nfn f() -> f32 { return undefined_name; }\n";
+    fs::write(d.path().join("broken.wgsl"), wgsl).unwrap();
+    let o = halfpixel(d.path(), &["check", "--fix"], &[]);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    assert_eq!(
+        fs::read_to_string(d.path().join("broken.rs")).unwrap(),
+        text
+    );
+    assert_eq!(
+        fs::read_to_string(d.path().join("broken.wgsl")).unwrap(),
+        wgsl
+    );
+}
+
+#[test]
+fn a_wgsl_file_with_a_byte_order_mark_is_analysed() {
+    let d = tempfile::tempdir().unwrap();
+    let text = "\u{feff}@compute @workgroup_size(8, 8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let dims = vec2<u32>(64u, 64u);\n    let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);\n}\n";
+    fs::write(d.path().join("bom.wgsl"), text).unwrap();
+    let o = halfpixel(
+        d.path(),
+        &["check", "--format", "concise", "--statistics"],
+        &[],
+    );
+    let all = all_output(&o);
+    assert!(all.contains("wgsl: 1 analysed, 0 skipped"), "{all}");
+    assert!(
+        all.contains("bom.wgsl:4:14: warning[missing-half-offset]"),
+        "{all}"
+    );
+}

@@ -445,3 +445,53 @@ fn real_rule_findings_and_select() {
     );
     assert_eq!(code(&o), 1, "{}", all_output(&o));
 }
+
+const MAPPING: &str = "pub fn u(x: u32, width: u32) -> f32 {\n    x as f32 / width as f32\n}\n";
+
+#[test]
+fn a_file_reached_by_two_paths_is_linted_and_fixed_once() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "src/a.rs", MAPPING);
+    let o = halfpixel(
+        d.path(),
+        &["check", "--format", "concise", ".", "src", "./src/a.rs"],
+    );
+    assert_eq!(stdout(&o).lines().count(), 1, "{}", all_output(&o));
+    let o = halfpixel(d.path(), &["check", "--diff", ".", "src"]);
+    assert_eq!(stdout(&o).matches("+++ ").count(), 1, "{}", all_output(&o));
+    let o = halfpixel(d.path(), &["check", "--fix", ".", "src"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    let fixed = fs::read_to_string(d.path().join("src/a.rs")).unwrap();
+    assert_eq!(fixed.matches("+ 0.5").count(), 1, "{fixed}");
+}
+
+#[test]
+fn unsafe_fixes_alone_is_a_usage_error() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.rs", MAPPING);
+    let o = halfpixel(d.path(), &["check", "--unsafe-fixes"]);
+    assert_eq!(code(&o), 2, "{}", all_output(&o));
+    assert!(all_output(&o).contains("--unsafe-fixes needs --fix or --diff"));
+}
+
+#[test]
+fn a_shader_named_by_bare_file_name_resolves_its_imports() {
+    let d = tempfile::tempdir().unwrap();
+    write(
+        d.path(),
+        "util.wgsl",
+        "#define_import_path my::util\n\nfn half() -> f32 {\n    return 0.5;\n}\n",
+    );
+    write(
+        d.path(),
+        "main.wgsl",
+        "#import my::util::half\n\n@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return vec4<f32>(half());\n}\n",
+    );
+    let o = halfpixel(d.path(), &["check", "--statistics", "main.wgsl"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert!(
+        all_output(&o).contains("wgsl: 1 analysed, 0 skipped"),
+        "{}",
+        all_output(&o)
+    );
+}

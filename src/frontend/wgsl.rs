@@ -193,6 +193,16 @@ fn attempt(
 /// `library::Ctx::extra`). The first problem of the first configuration is
 /// the one reported when none compiles.
 fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lowered {
+    // A byte-order mark becomes three spaces: naga rejects it, and the
+    // offsets of everything after it stay the file's offsets.
+    let without_bom;
+    let text = match text.strip_prefix('\u{feff}') {
+        Some(rest) => {
+            without_bom = format!("   {rest}");
+            without_bom.as_str()
+        }
+        None => text,
+    };
     let mut first_error: Option<Problem> = None;
     let not_analysed = |p: Option<Problem>| Lowered {
         model: Model::default(),

@@ -57,11 +57,13 @@ fn tile_coordinate(a: &Analysis, value: ExprId) -> Option<Found> {
         .copied()
         .filter(|&n| a.literal(n).is_none())
         .collect();
+    // A named constant splatted across a vector (`world.xy / TILE_SIZE`)
+    // reaches the model as the evaluated literal; its name is in the text.
     let den: Vec<ExprId> = factors
         .den
         .iter()
         .copied()
-        .filter(|&n| a.literal(n).is_none())
+        .filter(|&n| a.literal(n).is_none() || is_tile_size(a, n))
         .collect();
     let [num] = num.as_slice() else {
         return None;
@@ -91,6 +93,18 @@ fn name_of(a: &Analysis, id: ExprId) -> Option<String> {
         }
         ExprKind::Field(_, n) => Some(n.clone()),
         ExprKind::Method(_, n, args) if args.is_empty() => Some(n.clone()),
+        // a splat: `vec2(TILE_SIZE)`, or a bare constant the front end splatted
+        ExprKind::Call(ctor, args) if args.len() == 1 && ctor.starts_with("vec") => {
+            let text = a.text(id).trim();
+            let ident = !text.is_empty()
+                && !text.starts_with(|c: char| c.is_ascii_digit())
+                && text.chars().all(|c| c.is_alphanumeric() || c == '_');
+            if ident {
+                Some(text.to_string())
+            } else {
+                name_of(a, args[0])
+            }
+        }
         _ => None,
     }
 }
