@@ -146,6 +146,10 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
     if a.index(id).is_some() || a.extent(id).is_some() {
         return None;
     }
+    if a.frag_position(id).is_some() {
+        // a fragment position is a window coordinate, never negative
+        return None;
+    }
     match a.kind(id) {
         ExprKind::Binary(BinOp::Sub, l, r) => {
             if a.literal(*r).is_some_and(|v| v <= 0.0) {
@@ -270,9 +274,22 @@ fn clamped_at_zero(a: &Analysis, id: ExprId) -> bool {
             _ => false,
         },
         ExprKind::Call(name, args) => match (name.as_str(), args.as_slice()) {
-            ("max", [_, lo]) | ("clamp", [_, lo, _]) => a.literal(*lo).is_some_and(|v| v >= 0.0),
+            ("max", [_, lo]) | ("clamp", [_, lo, _]) => non_negative_literal(a, *lo),
             _ => false,
         },
+        _ => false,
+    }
+}
+
+/// `0`, `0.0`, WGSL `vec2<i32>(0)` or `vec2(0, 0)`: a literal bound `>= 0`.
+fn non_negative_literal(a: &Analysis, id: ExprId) -> bool {
+    if let Some(v) = a.literal(id) {
+        return v >= 0.0;
+    }
+    match a.kind(a.unparen(id)) {
+        ExprKind::Call(ctor, args) if ctor.starts_with("vec") && !args.is_empty() => {
+            args.iter().all(|&c| a.literal(c).is_some_and(|v| v >= 0.0))
+        }
         _ => false,
     }
 }
