@@ -20,7 +20,6 @@
 use std::cell::{Cell, RefCell};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Mutex, Once};
 use std::time::{Duration, Instant};
 
@@ -357,13 +356,16 @@ pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> 
             })
             .collect()
     };
-    let done = AtomicBool::new(false);
+    // The watcher wakes every 200 ms, and at once when the work is done
+    // (the sender is dropped), so a short run does not wait for it.
+    let (done, wake) = std::sync::mpsc::channel::<()>();
     std::thread::scope(|scope| {
         if let Some(after) = opts.slow_file_warning {
-            let (done, in_flight) = (&done, &in_flight);
+            let in_flight = &in_flight;
             scope.spawn(move || {
-                while !done.load(Ordering::Relaxed) {
-                    std::thread::sleep(Duration::from_millis(200));
+                while let Err(std::sync::mpsc::RecvTimeoutError::Timeout) =
+                    wake.recv_timeout(Duration::from_millis(200))
+                {
                     for (i, (start, warned)) in lock(in_flight).iter_mut() {
                         if !*warned && start.elapsed() >= after {
                             *warned = true;
@@ -385,7 +387,7 @@ pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> 
             Ok(pool) => pool.install(work),
             Err(_) => work(),
         };
-        done.store(true, Ordering::Relaxed);
+        drop(done);
         results
     })
 }

@@ -181,14 +181,7 @@ struct Collector {
 }
 
 impl Collector {
-    fn lower_fn(
-        &mut self,
-        name: String,
-        sig: &syn::Signature,
-        attrs: &[syn::Attribute],
-        body: &syn::Block,
-    ) {
-        let _ = attrs;
+    fn lower_fn(&mut self, name: String, sig: &syn::Signature, body: &syn::Block) {
         let mut lowerer = Lowerer {
             b: FunctionBuilder::new(name, crate::source::Language::Rust, None),
             scopes: vec![Vec::new()],
@@ -209,18 +202,18 @@ impl Collector {
 
 impl<'ast> Visit<'ast> for Collector {
     fn visit_item_fn(&mut self, f: &'ast syn::ItemFn) {
-        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, &f.block);
+        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.block);
         syn::visit::visit_item_fn(self, f);
     }
 
     fn visit_impl_item_fn(&mut self, f: &'ast syn::ImplItemFn) {
-        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, &f.block);
+        self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.block);
         syn::visit::visit_impl_item_fn(self, f);
     }
 
     fn visit_trait_item_fn(&mut self, f: &'ast syn::TraitItemFn) {
         if let Some(block) = &f.default {
-            self.lower_fn(f.sig.ident.to_string(), &f.sig, &f.attrs, block);
+            self.lower_fn(f.sig.ident.to_string(), &f.sig, block);
         }
         syn::visit::visit_trait_item_fn(self, f);
     }
@@ -317,11 +310,6 @@ impl Lowerer {
 
     fn join_all(&self, first: Span, ids: &[ExprId]) -> Span {
         ids.iter().fold(first, |s, &id| self.join(s, self.at(id)))
-    }
-
-    /// The callee of a call: a path is small; anything else is spanned whole.
-    fn span_of_callee(&self, func: &syn::Expr) -> Span {
-        self.span(func)
     }
 
     fn lookup(&self, name: &str) -> Option<BindingId> {
@@ -597,10 +585,7 @@ impl Lowerer {
             }
             E::MethodCall(m) => self.method(m),
             E::Call(c) => {
-                let span = self.join(
-                    self.span_of_callee(&c.func),
-                    self.tok(c.paren_token.span.join()),
-                );
+                let span = self.join(self.span(&*c.func), self.tok(c.paren_token.span.join()));
                 let name = match &*c.func {
                     E::Path(p) => path_name(&p.path),
                     _ => String::new(),
@@ -611,7 +596,7 @@ impl Lowerer {
                     return self.push(ExprKind::Other(ids), span, Ty::UNKNOWN);
                 }
                 let args = self.exprs(c.args.iter());
-                let ty = call_type(&name, args.len());
+                let ty = call_type(&name);
                 if let Some(target) = conversion_target(&name) {
                     if args.len() == 1 {
                         return self.push(ExprKind::Cast(args[0]), span, target);
@@ -1109,10 +1094,9 @@ fn conversion_target(name: &str) -> Option<Ty> {
     }
 }
 
-fn call_type(name: &str, nargs: usize) -> Ty {
+fn call_type(name: &str) -> Ty {
     let last = name.rsplit("::").next().unwrap_or(name);
     let head = name.split("::").next().unwrap_or(name);
-    let width = nargs.clamp(1, 4) as u8;
     match last {
         "new" | "splat" => {
             let t = type_named(head);
@@ -1134,10 +1118,7 @@ fn call_type(name: &str, nargs: usize) -> Ty {
             scalar: Scalar::Int { signed: true },
             width: last.as_bytes()[last.len() - 1] - b'0',
         },
-        _ => {
-            let _ = width;
-            Ty::UNKNOWN
-        }
+        _ => Ty::UNKNOWN,
     }
 }
 
