@@ -44,7 +44,10 @@ fn cases() -> Vec<Case> {
             continue;
         }
         let rule = dir.file_name().unwrap().to_string_lossy().into_owned();
-        let mut files: Vec<PathBuf> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
         files.sort();
         for path in files {
             let name = path.file_name().unwrap().to_string_lossy().into_owned();
@@ -105,7 +108,12 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
     let reported: BTreeSet<(usize, String)> = report
         .diagnostics
         .iter()
-        .map(|d| (source.line_col(d.primary.span.start).line, d.rule.to_string()))
+        .map(|d| {
+            (
+                source.line_col(d.primary.span.start).line,
+                d.rule.to_string(),
+            )
+        })
         .collect();
     let expected_lines: BTreeSet<usize> = expected.iter().map(|(l, _)| *l).collect();
     for (line, rule) in &expected {
@@ -118,7 +126,10 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
             if others.is_empty() {
                 failures.push(format!("Missing: line {line}: expected {rule}"));
             } else {
-                failures.push(format!("Wrong: line {line}: expected {rule}, got {}", others.join(", ")));
+                failures.push(format!(
+                    "Wrong: line {line}: expected {rule}, got {}",
+                    others.join(", ")
+                ));
             }
         }
     }
@@ -137,7 +148,10 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
     }
     if case.bad {
         if expected.iter().all(|(_, r)| r != &case.rule) {
-            failures.push(format!("Corpus: a bad file of {} has no `//~ {}` line", case.rule, case.rule));
+            failures.push(format!(
+                "Corpus: a bad file of {} has no `//~ {}` line",
+                case.rule, case.rule
+            ));
         }
         failures.extend(check_fix(case, &source, &report));
     }
@@ -149,7 +163,10 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
 
 fn fix_options(text: &str) -> FixOptions {
     FixOptions {
-        unsafe_fixes: text.lines().next().is_some_and(|l| l.trim() == UNSAFE_MARKER),
+        unsafe_fixes: text
+            .lines()
+            .next()
+            .is_some_and(|l| l.trim() == UNSAFE_MARKER),
     }
 }
 
@@ -169,13 +186,18 @@ fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -
             fixed_file.display(),
             halfpixel::fix::unified_diff(&fixed_file, &expected, &outcome.fixed)
         )),
-        Err(_) => failures.push(format!("Fix: {} is missing (HALFPIXEL_BLESS=1 writes it)", fixed_file.display())),
+        Err(_) => failures.push(format!(
+            "Fix: {} is missing (HALFPIXEL_BLESS=1 writes it)",
+            fixed_file.display()
+        )),
     }
     // What the rule could fix in the original, it must not report after.
-    let fixable = report
-        .diagnostics
-        .iter()
-        .any(|d| d.rule == case.rule && d.fix.as_ref().is_some_and(|f| halfpixel::fix::applicable(f, &opts)));
+    let fixable = report.diagnostics.iter().any(|d| {
+        d.rule == case.rule
+            && d.fix
+                .as_ref()
+                .is_some_and(|f| halfpixel::fix::applicable(f, &opts))
+    });
     if fixable {
         let still: Vec<usize> = outcome
             .report
@@ -188,7 +210,10 @@ fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -
             })
             .collect();
         if !still.is_empty() {
-            failures.push(format!("Fix: after fixing, {} still reports lines {still:?}", case.rule));
+            failures.push(format!(
+                "Fix: after fixing, {} still reports lines {still:?}",
+                case.rule
+            ));
         }
     }
     failures
@@ -210,9 +235,14 @@ fn coverage(cases: &[Case]) -> BTreeMap<(String, &'static str), (usize, usize)> 
     let mut out: BTreeMap<(String, &'static str), (usize, usize)> = BTreeMap::new();
     for case in cases {
         let text = std::fs::read_to_string(&case.path).unwrap();
-        let entry = out.entry((case.rule.clone(), case.language.name())).or_default();
+        let entry = out
+            .entry((case.rule.clone(), case.language.name()))
+            .or_default();
         if case.bad {
-            entry.0 += annotations(&text).iter().filter(|(_, r)| *r == case.rule).count();
+            entry.0 += annotations(&text)
+                .iter()
+                .filter(|(_, r)| *r == case.rule)
+                .count();
         } else {
             entry.1 += text.matches("fn ").count();
         }
@@ -230,12 +260,17 @@ fn corpus() {
     let mut failed = 0;
     for case in &cases {
         let failures = check_case(case, bless);
-        let shown = filter.as_ref().is_none_or(|f| case.rule.contains(f.as_str()));
+        let shown = filter
+            .as_ref()
+            .is_none_or(|f| case.rule.contains(f.as_str()));
         if !failures.is_empty() {
             failed += 1;
         }
         if shown {
-            let rel = case.path.strip_prefix(env!("CARGO_MANIFEST_DIR")).unwrap_or(&case.path);
+            let rel = case
+                .path
+                .strip_prefix(env!("CARGO_MANIFEST_DIR"))
+                .unwrap_or(&case.path);
             if failures.is_empty() {
                 writeln!(report, "Validated  {}", rel.display()).unwrap();
             } else {
@@ -249,13 +284,38 @@ fn corpus() {
     let cov = coverage(&cases);
     let mut thin = Vec::new();
     for rule in rules::all() {
-        let (forms, lookalikes) = cov.get(&(rule.id.to_string(), "rust")).copied().unwrap_or_default();
-        writeln!(report, "coverage   {:<30} rust: {forms} forms, {lookalikes} look-alikes", rule.id).unwrap();
+        let (forms, lookalikes) = cov
+            .get(&(rule.id.to_string(), "rust"))
+            .copied()
+            .unwrap_or_default();
+        writeln!(
+            report,
+            "coverage   {:<30} rust: {forms} forms, {lookalikes} look-alikes",
+            rule.id
+        )
+        .unwrap();
         if let Some((f, l)) = cov.get(&(rule.id.to_string(), "wgsl")) {
-            writeln!(report, "coverage   {:<30} wgsl: {f} forms, {l} look-alikes", rule.id).unwrap();
+            writeln!(
+                report,
+                "coverage   {:<30} wgsl: {f} forms, {l} look-alikes",
+                rule.id
+            )
+            .unwrap();
         }
         if forms < MIN_FORMS || lookalikes < MIN_LOOKALIKES {
-            thin.push(rule.id);
+            thin.push(format!("{} (rust)", rule.id));
+        }
+        // A rule whose docs say it works on WGSL needs a WGSL corpus too.
+        let claims_wgsl = rule
+            .docs
+            .lines()
+            .any(|l| l.starts_with("- **Languages:**") && l.contains("WGSL"));
+        let (wf, wl) = cov
+            .get(&(rule.id.to_string(), "wgsl"))
+            .copied()
+            .unwrap_or_default();
+        if claims_wgsl && (wf < MIN_FORMS || wl < MIN_LOOKALIKES) {
+            thin.push(format!("{} (wgsl)", rule.id));
         }
     }
     println!("{report}");

@@ -4,7 +4,6 @@ use crate::model::evidence::{
     apply_chain, is_pixel_index_name, is_vector_constructor, words, Analysis, Axis, Extent, Index,
 };
 use crate::model::{BinOp, ExprId, ExprKind};
-use crate::source::Span;
 use std::collections::HashSet;
 
 pub const RULE: Rule = Rule {
@@ -321,7 +320,7 @@ fn diagnostic(a: &Analysis, root: ExprId, ix: &IndexFactor, m1: &MinusOne) -> Di
     }
     let mut edits = m1.edits.clone();
     if ix.bare {
-        edits.extend(wrap_plus_half(a.span(ix.factor)));
+        edits.extend(super::wrap_plus_half(a.span(ix.factor)));
     }
     let message = if ix.bare {
         format!("divide the pixel center `({index_text} + 0.5)` by `{extent_text}`")
@@ -333,19 +332,6 @@ fn diagnostic(a: &Analysis, root: ExprId, ix: &IndexFactor, m1: &MinusOne) -> Di
         applicability: Applicability::Unsafe,
         edits,
     })
-}
-
-fn wrap_plus_half(span: Span) -> Vec<Edit> {
-    vec![
-        Edit {
-            span: Span::new(span.start, span.start),
-            replacement: "(".into(),
-        },
-        Edit {
-            span: Span::new(span.end, span.end),
-            replacement: " + 0.5)".into(),
-        },
-    ]
 }
 
 /// For a mapping of only the index, the extent and literals: where the

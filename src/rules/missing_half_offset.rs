@@ -1,7 +1,6 @@
 use super::{Context, FixAvailability, Rule};
-use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Level};
+use crate::diagnostic::{Applicability, Diagnostic, Fix, Level};
 use crate::model::evidence::{apply_chain, Analysis, Mapping};
-use crate::source::Span;
 
 pub const RULE: Rule = Rule {
     id: "missing-half-offset",
@@ -62,22 +61,8 @@ fn diagnostic(a: &Analysis, m: &Mapping) -> Diagnostic {
     d.with_fix(Fix {
         message: "add the half-pixel offset".into(),
         applicability,
-        edits: wrap_plus_half(a.span(m.index_factor)),
+        edits: super::wrap_plus_half(a.span(m.index_factor)),
     })
-}
-
-/// `(F + 0.5)` around the factor `F`.
-pub fn wrap_plus_half(span: Span) -> Vec<Edit> {
-    vec![
-        Edit {
-            span: Span::new(span.start, span.start),
-            replacement: "(".into(),
-        },
-        Edit {
-            span: Span::new(span.end, span.end),
-            replacement: " + 0.5)".into(),
-        },
-    ]
 }
 
 /// For a mapping of only the index, the extent and literals, the values at

@@ -70,6 +70,23 @@ impl Rule {
     }
 }
 
+/// The edits that wrap the factor at `span` as `(F + 0.5)`: the fix of the
+/// rules that find a missing half-pixel offset.
+pub(crate) fn wrap_plus_half(span: crate::source::Span) -> Vec<crate::diagnostic::Edit> {
+    use crate::diagnostic::Edit;
+    use crate::source::Span;
+    vec![
+        Edit {
+            span: Span::new(span.start, span.start),
+            replacement: "(".into(),
+        },
+        Edit {
+            span: Span::new(span.end, span.end),
+            replacement: " + 0.5)".into(),
+        },
+    ]
+}
+
 /// The pseudo-rule for suppression comments that silence nothing.
 pub const UNUSED_SUPPRESSION: &str = "unused-suppression";
 
