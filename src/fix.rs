@@ -204,6 +204,7 @@ pub fn apply_fixes(text: &str, fixes: &[&Fix]) -> (String, usize) {
 struct ParseState {
     problems: usize,
     analysed: bool,
+    invalid_shaders: usize,
     syn_ok: Option<bool>,
 }
 
@@ -252,6 +253,7 @@ fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>, O
         ParseState {
             problems: lowered.problems.len(),
             analysed: lowered.analysed,
+            invalid_shaders: lowered.invalid_shaders,
             syn_ok,
         },
         first,
@@ -266,6 +268,9 @@ fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<
             "the fixed text does not parse: {}",
             first.unwrap_or_else(|| "the front end could not read it".into())
         ));
+    }
+    if after.invalid_shaders > before.invalid_shaders {
+        return Err("the fixed shader does not validate with naga".into());
     }
     if before.syn_ok == Some(true) && after.syn_ok == Some(false) {
         return Err(format!(

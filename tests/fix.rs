@@ -592,3 +592,16 @@ fn end_to_end_unsafe_fix_needs_unsafe_fixes() {
         with_unsafe.fixed
     );
 }
+
+/// A WGSL fix must leave a shader that naga still validates, not only one
+/// that parses.
+#[test]
+fn a_wgsl_fix_that_breaks_validation_is_rejected() {
+    use halfpixel::fix::verify_reparse;
+    use halfpixel::source::Language;
+    let valid = "@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return vec4<f32>(1.0);\n}\n";
+    let invalid = "@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return vec4<u32>(1u);\n}\n";
+    assert!(verify_reparse(Language::Wgsl, valid, valid).is_ok());
+    let err = verify_reparse(Language::Wgsl, valid, invalid).unwrap_err();
+    assert!(err.contains("does not validate"), "{err}");
+}

@@ -12,4 +12,8 @@ pub struct Lowered {
     pub problems: Vec<Problem>,
     /// False when nothing of the file could be read.
     pub analysed: bool,
+    /// Shader modules that parsed but that naga's validator rejects (the
+    /// file is still analysed, with types from naga's typifier). A fix must
+    /// not add to them.
+    pub invalid_shaders: usize,
 }

@@ -33,10 +33,12 @@ pub fn lower(source: &SourceFile) -> Lowered {
                 },
                 problems: Vec::new(),
                 analysed: true,
+                invalid_shaders: 0,
             };
             for (start, text) in embedded_wgsl(&file, &source.text, offset) {
                 let shader = super::wgsl::lower_embedded(text, start);
                 lowered.model.functions.extend(shader.model.functions);
+                lowered.invalid_shaders += shader.invalid_shaders;
                 lowered
                     .problems
                     .extend(shader.problems.into_iter().map(|p| Problem {
@@ -55,6 +57,7 @@ pub fn lower(source: &SourceFile) -> Lowered {
                     span: Some(Span::new(span.start, span.start.max(span.end))),
                 }],
                 analysed: false,
+                invalid_shaders: 0,
             }
         }
     };

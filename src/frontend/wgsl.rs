@@ -208,6 +208,7 @@ fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lo
         model: Model::default(),
         problems: p.into_iter().collect(),
         analysed: false,
+        invalid_shaders: 0,
     };
     let mut dialect = false;
     for defs in [Defs::None, Defs::All] {
@@ -286,6 +287,7 @@ fn lower_parsed(
         naga::valid::Capabilities::all(),
     );
     let info = validator.validate(module).ok();
+    let invalid_shaders = usize::from(info.is_none());
     let limit = composed.limit;
     let functions = lower::lower_module(module, info.as_ref(), full, offset, offset + limit);
     let mut model = Model { functions };
@@ -310,6 +312,7 @@ fn lower_parsed(
         model,
         problems: Vec::new(),
         analysed: true,
+        invalid_shaders,
     }
 }
 
