@@ -27,3 +27,15 @@ pub fn uv_grid(size: glam::UVec2) -> Vec<glam::Vec2> {
     }
     uvs
 }
+
+pub fn vignette(img: &RgbImage, width: u32, height: u32) -> Vec<f32> {
+    let mut out = Vec::new();
+    for (y, row) in img.rows().enumerate() {
+        for (x, _pixel) in row.enumerate() {
+            let u = x as f32 / width as f32; //~ missing-half-offset
+            let v = y as f32 / height as f32; //~ missing-half-offset
+            out.push((u - 0.5).hypot(v - 0.5));
+        }
+    }
+    out
+}

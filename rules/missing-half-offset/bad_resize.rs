@@ -16,3 +16,15 @@ pub fn resize_nearest(src: &[u8], src_w: usize, src_h: usize, dst_w: usize, dst_
 pub fn sample_positions(width: u32) -> Vec<f64> {
     (0..width).map(|i| f64::from(i) / f64::from(width)).collect() //~ missing-half-offset
 }
+
+pub fn resize_bilinear(src: &[f32], src_w: usize, dst_w: usize) -> Vec<f32> {
+    let mut out = vec![0.0; dst_w];
+    for x in 0..dst_w {
+        let sx = x as f32 * (src_w as f32 / dst_w as f32); //~ missing-half-offset
+        let x0 = sx.floor() as usize;
+        let x1 = (x0 + 1).min(src_w - 1);
+        let t = sx - sx.floor();
+        out[x] = src[x0] * (1.0 - t) + src[x1] * t;
+    }
+    out
+}

@@ -546,10 +546,18 @@ impl<'a> Analysis<'a> {
     /// is not a literal (a term that may already carry the half), following
     /// the uses of a `let` that holds the value.
     pub fn unknown_additive_term(&self, root: ExprId) -> Option<ExprId> {
-        self.unknown_term_at(root, 0)
+        self.unknown_term_at(root, 0, None)
     }
 
-    fn unknown_term_at(&self, mut id: ExprId, depth: usize) -> Option<ExprId> {
+    /// `via`: the `let` binding whose use `id` is; a term computed from
+    /// that same binding (`sx - sx.floor()`, a bilinear weight) is not an
+    /// offset that could carry the half.
+    fn unknown_term_at(
+        &self,
+        mut id: ExprId,
+        depth: usize,
+        via: Option<BindingId>,
+    ) -> Option<ExprId> {
         loop {
             let p = self.f.parent(id)?;
             match self.kind(p) {
@@ -559,7 +567,8 @@ impl<'a> Analysis<'a> {
                 ExprKind::Paren(_) | ExprKind::Neg(_) | ExprKind::Cast(_) => id = p,
                 ExprKind::Binary(BinOp::Add | BinOp::Sub, l, r) => {
                     let other = if *l == id { *r } else { *l };
-                    if self.literal(other).is_none() {
+                    let from_itself = via.is_some_and(|b| self.mentions(other, b));
+                    if self.literal(other).is_none() && !from_itself {
                         return Some(other);
                     }
                     id = p;
@@ -576,7 +585,7 @@ impl<'a> Analysis<'a> {
                     if depth < 2 {
                         if let Some(b) = self.let_bound_to(id) {
                             for u in self.f.uses(b) {
-                                if let Some(t) = self.unknown_term_at(u, depth + 1) {
+                                if let Some(t) = self.unknown_term_at(u, depth + 1, Some(b)) {
                                     return Some(t);
                                 }
                             }
@@ -586,6 +595,18 @@ impl<'a> Analysis<'a> {
                 }
             }
         }
+    }
+
+    /// Does the expression `id` read the binding `b` anywhere inside?
+    pub fn mentions(&self, id: ExprId, b: BindingId) -> bool {
+        let mut stack = vec![id];
+        while let Some(e) = stack.pop() {
+            if self.kind(e) == &ExprKind::Var(b) {
+                return true;
+            }
+            stack.extend(self.f.children(e));
+        }
+        false
     }
 
     /// The binding whose `let` initializer is exactly `id`.
