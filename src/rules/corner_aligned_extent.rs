@@ -367,18 +367,7 @@ fn quantify(a: &Analysis, root: ExprId, ix: &IndexFactor, m1: &MinusOne, ext: &s
         "for `{ext} = 1000`: pixel 0 maps to {:.3} and pixel 999 to {:.3}, where pixel centers should map to {}..{}; {tail}",
         at(0.0, 999.0),
         at(999.0, 999.0),
-        trim(at(0.5, 1000.0)),
-        trim(at(999.5, 1000.0)),
+        super::trim_number(at(0.5, 1000.0)),
+        super::trim_number(at(999.5, 1000.0)),
     )
-}
-
-fn trim(v: f64) -> String {
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0');
-    let s = s.strip_suffix('.').unwrap_or(s);
-    if s == "-0" {
-        "0".into()
-    } else {
-        s.into()
-    }
 }

@@ -92,18 +92,7 @@ fn quantify(a: &Analysis, m: &Mapping, extent_text: &str) -> Option<String> {
         "for {extent}: pixel 0 maps to {:.3} and pixel 999 to {:.3}; pixel centers should map to {}..{}",
         at(0.0),
         at(999.0),
-        trim(at(0.5)),
-        trim(at(999.5)),
+        super::trim_number(at(0.5)),
+        super::trim_number(at(999.5)),
     ))
-}
-
-fn trim(v: f64) -> String {
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0');
-    let s = s.strip_suffix('.').unwrap_or(s);
-    if s == "-0" {
-        "0".into()
-    } else {
-        s.into()
-    }
 }
