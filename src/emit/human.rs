@@ -144,8 +144,10 @@ fn render_diagnostic<W: WriteColor>(
             "note: this fix may change behaviour: it is applied only with `--fix --unsafe-fixes`",
         );
     }
+    // A fix that only deletes has nothing to underline in the fixed text.
+    let only_deletes = fix.edits.iter().all(|e| e.replacement.is_empty());
     match apply_edits(f.source, diag) {
-        Some((fixed, spans)) if !spans.is_empty() => {
+        Some((fixed, spans)) if !spans.is_empty() && !only_deletes => {
             let fixed_file = SimpleFile::new(file.name().clone(), fixed.as_str());
             // Underline the changed code in the fixed text: replacements on
             // one line are merged into one underline.
