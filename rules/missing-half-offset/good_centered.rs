@@ -38,3 +38,11 @@ pub fn pixel00(viewport_u: f32, width: u32, corner: f32) -> Vec<f32> {
     let pixel00_loc = corner + 0.5 * delta_u;
     (0..width).map(|i| pixel00_loc + i as f32 * delta_u).collect()
 }
+
+pub fn rows_of_flat_buffer(pixels: &[u8], width: usize) -> Vec<f32> {
+    let mut out = Vec::new();
+    for (i, _p) in pixels.iter().enumerate() {
+        out.push(i as f32 / width as f32);
+    }
+    out
+}

@@ -268,7 +268,13 @@ impl<'a> Analysis<'a> {
                 })
             }
             Origin::Enumerate { iterable } => {
-                if binding.mutated {
+                // `for (i, p) in pixels.iter().enumerate()` counts a flat
+                // buffer (`i / width` is a row); only a coordinate-named
+                // index (`x`, `col`, `py`) is a pixel index of one axis.
+                if binding.mutated
+                    || name_axis(name) == Axis::Any
+                    || matches!(name.as_str(), "i" | "j")
+                {
                     return None;
                 }
                 Some(Index {
