@@ -186,3 +186,10 @@ fn the_readme_sample_is_real_output() {
         "the README's sample differs from `halfpixel check examples/camera.rs`:\n{trimmed}"
     );
 }
+
+/// Dogfood: halfpixel's own code has no findings.
+#[test]
+fn halfpixel_lints_its_own_code_clean() {
+    let (status, out) = run_halfpixel(&["check", "src", "tests", "benches", "--format", "concise"]);
+    assert_eq!(status, 0, "{out}");
+}
