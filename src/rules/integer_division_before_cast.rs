@@ -41,7 +41,10 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(extent) = a.extent(den_inner) else {
                 continue;
             };
-            if !a.extent_matches(&index, &extent) || !plain_axis_index(&a, &index) {
+            if !a.extent_matches(&index, &extent)
+                || !plain_axis_index(&a, &index)
+                || splits_linear_index(&a, num, den)
+            {
                 continue;
             }
             out.push(diagnostic(
@@ -49,6 +52,17 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             ));
         }
     }
+}
+
+/// `n / w` beside `n % w` in the same function: `n` is a linear index split
+/// into a row and a column (`gid.x / width`, `gid.x % width`), so the
+/// integer division is deliberate.
+fn splits_linear_index(a: &Analysis, num: ExprId, den: ExprId) -> bool {
+    let (num_key, den_key) = (a.key(num), a.key(den));
+    a.f.ids().any(|id| match a.kind(id) {
+        ExprKind::Binary(BinOp::Rem, l, r) => a.key(*l) == num_key && a.key(*r) == den_key,
+        _ => false,
+    })
 }
 
 /// A linear index (`i` over a flat buffer, divided by `width` to get a row)
