@@ -172,14 +172,7 @@ pub fn apply_fixes_detailed(text: &str, fixes: &[&Fix]) -> Applied {
     // edits of different fixes never share a start point with an insertion.
     accepted.sort_by_key(|e| (e.span.start, e.span.end));
 
-    let mut out = String::with_capacity(text.len());
-    let mut cursor = 0;
-    for e in accepted {
-        out.push_str(&text[cursor..e.span.start]);
-        out.push_str(&ending.normalize(&e.replacement));
-        cursor = e.span.end;
-    }
-    out.push_str(&text[cursor..]);
+    let (out, _) = splice(text, &accepted, ending);
     deferred.sort_unstable();
     Applied {
         text: out,
@@ -187,6 +180,31 @@ pub fn apply_fixes_detailed(text: &str, fixes: &[&Fix]) -> Applied {
         deferred,
         invalid,
     }
+}
+
+/// Writes the sorted, non-overlapping `edits` into `text`; returns the new
+/// text and where each replacement landed in it.
+fn splice(text: &str, edits: &[&Edit], ending: LineEnding) -> (String, Vec<Span>) {
+    let mut out = String::with_capacity(text.len());
+    let mut spans = Vec::with_capacity(edits.len());
+    let mut cursor = 0;
+    for e in edits {
+        out.push_str(&text[cursor..e.span.start]);
+        let start = out.len();
+        out.push_str(&ending.normalize(&e.replacement));
+        spans.push(Span::new(start, out.len()));
+        cursor = e.span.end;
+    }
+    out.push_str(&text[cursor..]);
+    (out, spans)
+}
+
+/// One fix applied alone, as `--fix` would apply it: the new text and where
+/// each replacement landed in it (for showing the fixed code). `None` when
+/// the fix's edits are invalid for `text`.
+pub fn apply_fix(text: &str, fix: &Fix) -> Option<(String, Vec<Span>)> {
+    let edits = sorted_edits(text, fix)?;
+    Some(splice(text, &edits, LineEnding::detect(text)))
 }
 
 /// Applies the non-conflicting fixes of `fixes` to `text` in one pass (see

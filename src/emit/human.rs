@@ -32,8 +32,7 @@ use codespan_reporting::term::termcolor::{Ansi, NoColor, WriteColor};
 use codespan_reporting::term::{self, Chars, Config};
 
 use super::{
-    apply_edits, clamp_span, display_path, fixed_snippet, FileOutput, InputError, Summary,
-    PARSE_ERROR,
+    clamp_span, display_path, fixed_snippet, FileOutput, InputError, Summary, PARSE_ERROR,
 };
 use crate::diagnostic::{Applicability, Diagnostic, Level};
 
@@ -146,7 +145,11 @@ fn render_diagnostic<W: WriteColor>(
     }
     // A fix that only deletes has nothing to underline in the fixed text.
     let only_deletes = fix.edits.iter().all(|e| e.replacement.is_empty());
-    match apply_edits(f.source, diag) {
+    match diag
+        .fix
+        .as_ref()
+        .and_then(|fix| crate::fix::apply_fix(&f.source.text, fix))
+    {
         Some((fixed, spans)) if !spans.is_empty() && !only_deletes => {
             let fixed_file = SimpleFile::new(file.name().clone(), fixed.as_str());
             // Underline the changed code in the fixed text: replacements on

@@ -269,34 +269,6 @@ pub(crate) fn clamp_span(source: &SourceFile, span: Span) -> Span {
     Span::new(start, end)
 }
 
-/// Applies a fix's edits to the whole text. Edits are sorted by position;
-/// an edit that overlaps an earlier one is skipped. Returns the new text and
-/// the span of each applied replacement in the new text.
-pub(crate) fn apply_edits(source: &SourceFile, diag: &Diagnostic) -> Option<(String, Vec<Span>)> {
-    let fix = diag.fix.as_ref()?;
-    let mut edits: Vec<_> = fix
-        .edits
-        .iter()
-        .map(|e| (clamp_span(source, e.span), e.replacement.as_str()))
-        .collect();
-    edits.sort_by_key(|(s, _)| (s.start, s.end));
-    let mut out = String::with_capacity(source.text.len() + 16);
-    let mut spans = Vec::new();
-    let mut pos = 0;
-    for (span, replacement) in edits {
-        if span.start < pos {
-            continue;
-        }
-        out.push_str(&source.text[pos..span.start]);
-        let start = out.len();
-        out.push_str(replacement);
-        spans.push(Span::new(start, out.len()));
-        pos = span.end;
-    }
-    out.push_str(&source.text[pos..]);
-    Some((out, spans))
-}
-
 /// The fixed text of the region the fix touches (the primary span widened to
 /// cover every edit), when it is one line: shown inline in a `help:`.
 pub(crate) fn fixed_snippet(source: &SourceFile, diag: &Diagnostic) -> Option<String> {
@@ -307,23 +279,11 @@ pub(crate) fn fixed_snippet(source: &SourceFile, diag: &Diagnostic) -> Option<St
         let s = clamp_span(source, e.span);
         region = Span::new(region.start.min(s.start), region.end.max(s.end));
     }
-    let mut edits: Vec<_> = fix
-        .edits
-        .iter()
-        .map(|e| (clamp_span(source, e.span), e.replacement.as_str()))
-        .collect();
-    edits.sort_by_key(|(s, _)| (s.start, s.end));
-    let mut out = String::new();
-    let mut pos = region.start;
-    for (span, replacement) in edits {
-        if span.start < pos {
-            continue;
-        }
-        out.push_str(&source.text[pos..span.start]);
-        out.push_str(replacement);
-        pos = span.end;
-    }
-    out.push_str(&source.text[pos..region.end]);
+    // Every edit lies inside `region`, so in the fixed text the region
+    // starts at the same offset and its length changes by the growth.
+    let (fixed, _) = crate::fix::apply_fix(&source.text, fix)?;
+    let end = (region.end + fixed.len()).checked_sub(source.text.len())?;
+    let out = fixed.get(region.start..end)?;
     let out = out.trim();
     if out.is_empty() || out.contains('\n') || out.chars().count() > 120 {
         None
