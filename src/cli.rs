@@ -137,7 +137,7 @@ pub fn main(args: impl IntoIterator<Item = OsString>) -> i32 {
             } else {
                 args.paths.clone()
             };
-            run_check(&args, &paths, &mut out)
+            run_check(&args, &paths, &[], &mut out)
         }
         Command::Rules => finish(print_rules(&mut out), 0),
         Command::Explain { id } => explain(&id, &mut out),
@@ -166,6 +166,9 @@ pub fn cargo_main(args: impl IntoIterator<Item = OsString>) -> i32 {
         Ok(c) => c,
         Err(e) => return clap_exit(e),
     };
+    // Shaders of the workspace's dependencies (bevy's, say) are what the
+    // workspace's own shaders `#import`.
+    let shader_roots = dependency_dirs(cli.manifest_path.as_deref());
     let paths = if cli.check.paths.is_empty() {
         match workspace_dirs(cli.manifest_path.as_deref()) {
             Ok(p) => p,
@@ -179,7 +182,32 @@ pub fn cargo_main(args: impl IntoIterator<Item = OsString>) -> i32 {
     };
     let stdout = io::stdout();
     let mut out = stdout.lock();
-    run_check(&cli.check, &paths, &mut out)
+    run_check(&cli.check, &paths, &shader_roots, &mut out)
+}
+
+/// The folders of the packages the workspace depends on (`cargo metadata`
+/// with dependencies), for resolving shader imports. Empty when cargo cannot
+/// resolve them (no lock file and no network, say): imports into them are
+/// then reported as unresolved.
+pub fn dependency_dirs(manifest_path: Option<&Path>) -> Vec<PathBuf> {
+    let mut cmd = cargo_metadata::MetadataCommand::new();
+    if let Some(p) = manifest_path {
+        cmd.manifest_path(p);
+    }
+    let Ok(meta) = cmd.exec() else {
+        return Vec::new();
+    };
+    let members: Vec<_> = meta.workspace_members.clone();
+    let mut dirs: Vec<PathBuf> = meta
+        .packages
+        .iter()
+        .filter(|p| !members.contains(&p.id))
+        .filter_map(|p| p.manifest_path.parent())
+        .map(|d| d.as_std_path().to_path_buf())
+        .collect();
+    dirs.sort();
+    dirs.dedup();
+    dirs
 }
 
 /// The folders of the workspace members (`cargo metadata --no-deps`),
@@ -253,7 +281,13 @@ fn rule_filter(args: &CheckArgs) -> Result<RuleFilter, String> {
 
 /// Lints `paths` with `args` and prints the results to `out`; returns the
 /// exit status.
-pub fn run_check(args: &CheckArgs, paths: &[PathBuf], out: &mut dyn Write) -> i32 {
+/// `shader_roots`: more folders for WGSL `#import`s to resolve against.
+pub fn run_check(
+    args: &CheckArgs,
+    paths: &[PathBuf],
+    shader_roots: &[PathBuf],
+    out: &mut dyn Write,
+) -> i32 {
     let filter = match rule_filter(args) {
         Ok(f) => f,
         Err(e) => {
@@ -278,6 +312,7 @@ pub fn run_check(args: &CheckArgs, paths: &[PathBuf], out: &mut dyn Write) -> i3
         fix,
         unsafe_fixes: args.unsafe_fixes,
         slow_file_warning: Some(std::time::Duration::from_secs(20)),
+        shader_roots: shader_roots.to_vec(),
     };
     let run = match driver::check_paths(paths, &opts) {
         Ok(r) => r,

@@ -66,6 +66,9 @@ pub struct CheckOptions {
     /// Print a warning on stderr when one file takes longer than this
     /// (a hung front end otherwise looks like a hung run).
     pub slow_file_warning: Option<Duration>,
+    /// More folders whose shaders WGSL `#import`s may resolve against,
+    /// besides the lint roots (a Cargo workspace's dependencies).
+    pub shader_roots: Vec<PathBuf>,
 }
 
 /// How one file went.
@@ -313,6 +316,7 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
                     .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
                 false => p.clone(),
             })
+            .chain(opts.shader_roots.iter().cloned())
             .collect();
         library = crate::frontend::wgsl::ShaderLibrary::from_paths(&roots);
     }

@@ -495,3 +495,41 @@ fn a_shader_named_by_bare_file_name_resolves_its_imports() {
         all_output(&o)
     );
 }
+
+/// Through cargo, a workspace shader's `#import` resolves against the
+/// shaders of the packages it depends on (here a path dependency outside
+/// the workspace folder, as bevy's crates are in cargo's registry).
+#[test]
+fn cargo_subcommand_resolves_imports_from_dependencies() {
+    let d = tmp();
+    write(
+        d.path(),
+        "dep/Cargo.toml",
+        "[package]\nname = \"dep\"\nversion = \"0.1.0\"\nedition = \"2021\"\n",
+    );
+    write(d.path(), "dep/src/lib.rs", CLEAN);
+    write(
+        d.path(),
+        "dep/src/util.wgsl",
+        "#define_import_path dep::util\n\nfn half() -> f32 {\n    return 0.5;\n}\n",
+    );
+    write(
+        d.path(),
+        "app/Cargo.toml",
+        "[package]\nname = \"app\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\ndep = { path = \"../dep\" }\n",
+    );
+    write(d.path(), "app/src/lib.rs", CLEAN);
+    write(
+        d.path(),
+        "app/src/main.wgsl",
+        "#import dep::util::half\n\n@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return vec4<f32>(half());\n}\n",
+    );
+    let app = d.path().join("app");
+    let o = cargo_halfpixel(&app, &["halfpixel", "--statistics"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+    assert!(
+        all_output(&o).contains("wgsl: 1 analysed, 0 skipped"),
+        "{}",
+        all_output(&o)
+    );
+}
