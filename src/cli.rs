@@ -191,6 +191,8 @@ pub fn cargo_main(args: impl IntoIterator<Item = OsString>) -> i32 {
 /// then reported as unresolved.
 pub fn dependency_dirs(manifest_path: Option<&Path>) -> Vec<PathBuf> {
     let mut cmd = cargo_metadata::MetadataCommand::new();
+    // Only what cargo already has: linting never downloads anything.
+    cmd.other_options(vec!["--offline".to_string()]);
     if let Some(p) = manifest_path {
         cmd.manifest_path(p);
     }
