@@ -27,6 +27,7 @@ use rayon::prelude::*;
 
 use crate::emit::{FileOutput, InputError, InputErrorKind};
 use crate::fix::{self, FixOptions};
+use crate::frontend::wgsl::ShaderLibrary;
 use crate::source::{Language, SourceFile};
 use crate::walk::{self, io_message, FoundFile};
 use crate::{FileReport, Problem, RuleFilter};
@@ -303,9 +304,8 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
             });
         }
     }
-    // `#import`s resolve against every shader under the lint roots (and
-    // against nothing left over from an earlier run in this process).
-    let mut library = crate::frontend::wgsl::ShaderLibrary::new();
+    // `#import`s resolve against every shader under the lint roots.
+    let mut library = ShaderLibrary::new();
     if walked.files.iter().any(|f| f.language == Language::Wgsl) {
         let roots: Vec<PathBuf> = paths
             .iter()
@@ -318,10 +318,9 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
             })
             .chain(opts.shader_roots.iter().cloned())
             .collect();
-        library = crate::frontend::wgsl::ShaderLibrary::from_paths(&roots);
+        library = ShaderLibrary::from_paths(&roots);
     }
-    crate::frontend::wgsl::set_default_library(std::sync::Arc::new(library));
-    run.files = check_files(&walked.files, opts);
+    run.files = check_files(&walked.files, opts, &library);
     run.files.extend(extra);
     run.files.sort_by(|a, b| a.path.cmp(&b.path));
     // An explicit file that cannot be read is an error on the command line.
@@ -339,8 +338,13 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
     Ok(run)
 }
 
-/// Lints `files` in parallel; the result is in the order of `files`.
-pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> {
+/// Lints `files` in parallel, WGSL `#import`s resolving against `shaders`;
+/// the result is in the order of `files`.
+pub fn check_files(
+    files: &[FoundFile],
+    opts: &CheckOptions,
+    shaders: &ShaderLibrary,
+) -> Vec<FileResult> {
     install_panic_hook();
     let panic_on = std::env::var_os(TEST_PANIC_ENV);
     let in_flight: Mutex<HashMap<usize, (Instant, bool)>> = Mutex::new(HashMap::new());
@@ -352,7 +356,7 @@ pub fn check_files(files: &[FoundFile], opts: &CheckOptions) -> Vec<FileResult> 
                 if opts.slow_file_warning.is_some() {
                     lock(&in_flight).insert(i, (Instant::now(), false));
                 }
-                let r = check_file(f, opts, panic_on.as_deref());
+                let r = check_file(f, opts, shaders, panic_on.as_deref());
                 if opts.slow_file_warning.is_some() {
                     lock(&in_flight).remove(&i);
                 }
@@ -403,6 +407,7 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 fn check_file(
     f: &FoundFile,
     opts: &CheckOptions,
+    shaders: &ShaderLibrary,
     panic_on: Option<&std::ffi::OsStr>,
 ) -> FileResult {
     let result = |outcome| FileResult {
@@ -438,7 +443,7 @@ fn check_file(
         if test_panic {
             panic!("test panic requested by {TEST_PANIC_ENV}");
         }
-        lint_or_fix(&source, opts)
+        lint_or_fix(&source, opts, shaders)
     });
     match linted {
         Ok((report, fixed_text, fixes, diff, fix_error)) => {
@@ -469,20 +474,27 @@ type Linted = (
     Option<String>,
 );
 
-fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
+fn lint_or_fix(source: &SourceFile, opts: &CheckOptions, shaders: &ShaderLibrary) -> Linted {
     if let Some(report) = nesting_guard(source) {
         return (report, None, 0, None, None);
     }
     let filter = &opts.filter;
     let out = match opts.fix {
-        FixMode::Off => (lint(source, filter), None, 0, None, None),
+        FixMode::Off => (
+            crate::lint_with(source, filter, shaders),
+            None,
+            0,
+            None,
+            None,
+        ),
         FixMode::Write | FixMode::Diff => {
-            let outcome = fix::fix_source(
+            let outcome = fix::fix_source_in(
                 source,
                 filter,
                 &FixOptions {
                     unsafe_fixes: opts.unsafe_fixes,
                 },
+                shaders,
             );
             let mut fix_error = outcome.error.clone();
             let changed = outcome.is_changed();
@@ -509,7 +521,7 @@ fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
             let report = if fixed_text.is_some() {
                 outcome.report
             } else {
-                lint(source, filter)
+                crate::lint_with(source, filter, shaders)
             };
             (report, fixed_text, fixes, diff, fix_error)
         }
@@ -518,10 +530,6 @@ fn lint_or_fix(source: &SourceFile, opts: &CheckOptions) -> Linted {
         proc_macro2::extra::invalidate_current_thread_spans();
     }
     out
-}
-
-fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
-    crate::lint(source, filter)
 }
 
 /// A report for a file nested too deeply to parse safely, or `None`.
@@ -545,7 +553,7 @@ fn nesting_guard(source: &SourceFile) -> Option<FileReport> {
 pub fn check_source(source: &SourceFile, filter: &RuleFilter) -> Result<FileReport, String> {
     install_panic_hook();
     guarded(&source.path, || {
-        nesting_guard(source).unwrap_or_else(|| lint(source, filter))
+        nesting_guard(source).unwrap_or_else(|| crate::lint(source, filter))
     })
 }
 

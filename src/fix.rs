@@ -36,6 +36,7 @@ use std::io::{self, Write};
 use std::path::Path;
 
 use crate::diagnostic::{Applicability, Edit, Fix};
+use crate::frontend::wgsl::ShaderLibrary;
 use crate::source::{Language, SourceFile, Span};
 use crate::{FileReport, RuleFilter};
 
@@ -248,12 +249,13 @@ fn syn_parses(text: &str) -> Result<(), String> {
 
 /// The parse state of `text`, the front end's first problem and syn's
 /// error, each with its line and column.
-fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>, Option<String>) {
+fn parse_state(
+    language: Language,
+    text: &str,
+    shaders: &ShaderLibrary,
+) -> (ParseState, Option<String>, Option<String>) {
     let source = SourceFile::new("<fix>", language, text);
-    let lowered = match language {
-        Language::Rust => crate::frontend::rust::lower(&source),
-        Language::Wgsl => crate::frontend::wgsl::lower(&source),
-    };
+    let lowered = crate::lower(&source, shaders);
     let syn_result = match language {
         Language::Rust => Some(syn_parses(text)),
         Language::Wgsl => None,
@@ -279,8 +281,13 @@ fn parse_state(language: Language, text: &str) -> (ParseState, Option<String>, O
     )
 }
 
-fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<(), String> {
-    let (after, first, syn_error) = parse_state(language, fixed);
+fn compare_parse(
+    before: ParseState,
+    language: Language,
+    fixed: &str,
+    shaders: &ShaderLibrary,
+) -> Result<(), String> {
+    let (after, first, syn_error) = parse_state(language, fixed, shaders);
     if after.problems > before.problems || (before.analysed && !after.analysed) {
         return Err(format!(
             "the fixed text does not parse: {}",
@@ -304,8 +311,9 @@ fn compare_parse(before: ParseState, language: Language, fixed: &str) -> Result<
 /// accepts it whenever it accepts the original. The error names the first
 /// parse problem.
 pub fn verify_reparse(language: Language, original: &str, fixed: &str) -> Result<(), String> {
-    let (before, _, _) = parse_state(language, original);
-    compare_parse(before, language, fixed)
+    let shaders = ShaderLibrary::new();
+    let (before, _, _) = parse_state(language, original, &shaders);
+    compare_parse(before, language, fixed, &shaders)
 }
 
 /// What [`fix_source`] did to one file.
@@ -340,7 +348,24 @@ impl FixOutcome {
 /// re-parse ([`verify_reparse`]); on a parse failure or non-convergence the
 /// whole result is discarded and the text stays the original.
 pub fn fix_source(source: &SourceFile, filter: &RuleFilter, opts: &FixOptions) -> FixOutcome {
-    fix_source_with(source, opts, |s| crate::lint(s, filter))
+    fix_source_in(source, filter, opts, &ShaderLibrary::new())
+}
+
+/// [`fix_source`], with WGSL `#import`s resolved against `shaders`, both
+/// when linting and when checking that the fixed text still parses and
+/// validates.
+pub fn fix_source_in(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    opts: &FixOptions,
+    shaders: &ShaderLibrary,
+) -> FixOutcome {
+    fix_loop(
+        source,
+        opts,
+        |s| crate::lint_with(s, filter, shaders),
+        shaders,
+    )
 }
 
 /// [`fix_source`] with another linter in place of [`crate::lint`]: `lint`
@@ -349,7 +374,16 @@ pub fn fix_source(source: &SourceFile, filter: &RuleFilter, opts: &FixOptions) -
 pub fn fix_source_with(
     source: &SourceFile,
     opts: &FixOptions,
+    lint: impl FnMut(&SourceFile) -> FileReport,
+) -> FixOutcome {
+    fix_loop(source, opts, lint, &ShaderLibrary::new())
+}
+
+fn fix_loop(
+    source: &SourceFile,
+    opts: &FixOptions,
     mut lint: impl FnMut(&SourceFile) -> FileReport,
+    shaders: &ShaderLibrary,
 ) -> FixOutcome {
     let original = source.text.clone();
     let first_report = lint(source);
@@ -397,8 +431,9 @@ pub fn fix_source_with(
         if n == 0 || new_text == text {
             break;
         }
-        let before = *baseline.get_or_insert_with(|| parse_state(source.language, &original).0);
-        if let Err(e) = compare_parse(before, source.language, &new_text) {
+        let before =
+            *baseline.get_or_insert_with(|| parse_state(source.language, &original, shaders).0);
+        if let Err(e) = compare_parse(before, source.language, &new_text, shaders) {
             let rules: Vec<&str> = report
                 .diagnostics
                 .iter()

@@ -58,10 +58,17 @@ pub struct FileReport {
 /// Lints one source text: front end, rules, suppressions. Never panics on
 /// bad input; never does IO.
 pub fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
-    let lowered = match source.language {
-        Language::Rust => frontend::rust::lower(source),
-        Language::Wgsl => frontend::wgsl::lower(source),
-    };
+    lint_with(source, filter, &frontend::wgsl::ShaderLibrary::new())
+}
+
+/// [`lint`], with WGSL `#import`s resolved against `shaders` (every shader
+/// of the tree being linted; see [`frontend::wgsl::ShaderLibrary`]).
+pub fn lint_with(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    shaders: &frontend::wgsl::ShaderLibrary,
+) -> FileReport {
+    let lowered = lower(source, shaders);
     let ctx = rules::Context {
         source,
         model: &lowered.model,
@@ -84,5 +91,13 @@ pub fn lint(source: &SourceFile, filter: &RuleFilter) -> FileReport {
         diagnostics,
         problems: lowered.problems,
         analysed: lowered.analysed,
+    }
+}
+
+/// The front end of the source's language.
+pub fn lower(source: &SourceFile, shaders: &frontend::wgsl::ShaderLibrary) -> frontend::Lowered {
+    match source.language {
+        Language::Rust => frontend::rust::lower_with_library(source, shaders),
+        Language::Wgsl => frontend::wgsl::lower_with_library(source, shaders),
     }
 }

@@ -195,7 +195,7 @@ fn embedded_spans_are_shifted() {
     let rust = "const S: &str = r#\"@fragment fn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> { return p + 0.5; }\"#;";
     let start = rust.find("@fragment").unwrap();
     let end = rust.rfind("\"#").unwrap();
-    let l = wgsl::lower_embedded(&rust[start..end], start);
+    let l = wgsl::lower_embedded(&rust[start..end], start, &wgsl::ShaderLibrary::new());
     assert!(l.analysed, "{:?}", l.problems);
     let f = find(&l, "fs");
     assert!(texts(f, rust).contains(&"p + 0.5"));

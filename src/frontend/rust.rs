@@ -17,7 +17,15 @@ use crate::Problem;
 use syn::spanned::Spanned;
 use syn::visit::Visit;
 
+/// Lowers a `.rs` file; WGSL embedded in it resolves `#import`s against
+/// nothing.
 pub fn lower(source: &SourceFile) -> Lowered {
+    lower_with_library(source, &super::wgsl::ShaderLibrary::new())
+}
+
+/// Lowers a `.rs` file; WGSL embedded in it resolves `#import`s against
+/// `shaders`.
+pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibrary) -> Lowered {
     let (offset, content) = strip_prelude(&source.text);
     let parsed = syn::parse_str::<syn::File>(content);
     let lowered = match parsed {
@@ -36,7 +44,7 @@ pub fn lower(source: &SourceFile) -> Lowered {
                 invalid_shaders: 0,
             };
             for (start, text) in embedded_wgsl(&file, &source.text, offset) {
-                let shader = super::wgsl::lower_embedded(text, start);
+                let shader = super::wgsl::lower_embedded(text, start, shaders);
                 lowered.model.functions.extend(shader.model.functions);
                 lowered.invalid_shaders += shader.invalid_shaders;
                 lowered

@@ -39,7 +39,6 @@ mod lower;
 pub mod preprocess;
 
 use std::collections::BTreeSet;
-use std::sync::{Arc, RwLock};
 
 pub use library::ShaderLibrary;
 
@@ -49,28 +48,9 @@ use crate::source::{SourceFile, Span};
 use crate::Problem;
 use preprocess::Defs;
 
-static DEFAULT_LIBRARY: RwLock<Option<Arc<ShaderLibrary>>> = RwLock::new(None);
-
-/// Makes `library` the one [`lower`] resolves `#import`s against (the CLI
-/// builds it once from the lint roots with [`ShaderLibrary::from_paths`]).
-pub fn set_default_library(library: Arc<ShaderLibrary>) {
-    if let Ok(mut l) = DEFAULT_LIBRARY.write() {
-        *l = Some(library);
-    }
-}
-
-fn default_library() -> Arc<ShaderLibrary> {
-    DEFAULT_LIBRARY
-        .read()
-        .ok()
-        .and_then(|l| l.clone())
-        .unwrap_or_default()
-}
-
-/// Lowers a `.wgsl` file, resolving imports against the default library
-/// (see [`set_default_library`]; empty unless set).
+/// Lowers a `.wgsl` file on its own: `#import`s resolve against nothing.
 pub fn lower(source: &SourceFile) -> Lowered {
-    lower_with_library(source, &default_library())
+    lower_with_library(source, &ShaderLibrary::new())
 }
 
 /// Lowers a `.wgsl` file, resolving imports against `library`.
@@ -84,9 +64,9 @@ pub fn lower_with_library(source: &SourceFile, library: &ShaderLibrary) -> Lower
 /// first byte in the `.rs` file. Every span of the result (expressions,
 /// bindings, problems) is shifted into the `.rs` file. Raw strings map 1:1
 /// to bytes; a non-raw literal is only correct when it has no escapes (pass
-/// it only then). `#import`s resolve against the default library.
-pub fn lower_embedded(text: &str, offset_in_file: usize) -> Lowered {
-    let mut l = lower_text(std::path::Path::new("<embedded>"), text, &default_library());
+/// it only then). `#import`s resolve against `library`.
+pub fn lower_embedded(text: &str, offset_in_file: usize, library: &ShaderLibrary) -> Lowered {
+    let mut l = lower_text(std::path::Path::new("<embedded>"), text, library);
     for f in &mut l.model.functions {
         for e in &mut f.exprs {
             e.span = e.span.shifted(offset_in_file);
