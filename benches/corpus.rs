@@ -83,9 +83,13 @@ fn main() {
         .iter()
         .filter(|s| s.language == Language::Wgsl)
         .collect();
+    // WGSL with its imports resolved, as `check` does (the library's own
+    // walk and reads are timed too).
     let (_, lint_wgsl) = timed(|| {
+        let shaders =
+            halfpixel::frontend::wgsl::ShaderLibrary::from_paths(std::slice::from_ref(&root));
         wgsl.iter()
-            .map(|s| halfpixel::lint(s, &filter).diagnostics.len())
+            .map(|s| halfpixel::lint_with(s, &filter, &shaders).diagnostics.len())
             .sum::<usize>()
     });
     let opts = halfpixel::driver::CheckOptions::default();
@@ -98,15 +102,18 @@ fn main() {
         parsed,
         wgsl.len()
     );
-    println!("{:<44} {:>8} {:>10}", "step", "seconds", "x parse");
+    println!("{:<58} {:>8} {:>10}", "step", "seconds", "x parse");
     for (name, d) in [
         ("read every file (1 thread)", read),
         ("bare syn::parse_file of every .rs (1 thread)", parse),
         ("halfpixel::lint of every .rs (1 thread)", lint_rust),
-        ("halfpixel::lint of every .wgsl (1 thread)", lint_wgsl),
+        (
+            "halfpixel::lint of every .wgsl, imports resolved (1 thread)",
+            lint_wgsl,
+        ),
         ("halfpixel check, whole driver (parallel)", driver),
     ] {
-        println!("{name:<44} {:>8.2} {:>10.2}", d.as_secs_f64(), ratio(d));
+        println!("{name:<58} {:>8.2} {:>10.2}", d.as_secs_f64(), ratio(d));
     }
     println!("findings in .rs: {findings}");
 }
