@@ -191,8 +191,9 @@ pub fn cargo_main(args: impl IntoIterator<Item = OsString>) -> i32 {
 /// then reported as unresolved.
 pub fn dependency_dirs(manifest_path: Option<&Path>) -> Vec<PathBuf> {
     let mut cmd = cargo_metadata::MetadataCommand::new();
-    // Only what cargo already has: linting never downloads anything.
-    cmd.other_options(vec!["--offline".to_string()]);
+    // Only what cargo already has and the lock file says: linting never
+    // downloads anything nor writes Cargo.lock.
+    cmd.other_options(vec!["--frozen".to_string()]);
     if let Some(p) = manifest_path {
         cmd.manifest_path(p);
     }

@@ -307,7 +307,7 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
     // `#import`s resolve against every shader under the lint roots.
     let mut library = ShaderLibrary::new();
     if walked.files.iter().any(|f| f.language == Language::Wgsl) {
-        let roots: Vec<PathBuf> = paths
+        let mut roots: Vec<PathBuf> = paths
             .iter()
             .map(|p| match p.is_file() {
                 true => p
@@ -318,7 +318,17 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, g
             })
             .chain(opts.shader_roots.iter().cloned())
             .collect();
-        library = ShaderLibrary::from_paths(&roots);
+        // `check *.wgsl` names one folder many times: walk it once, and not
+        // again inside another root.
+        roots.sort();
+        roots.dedup();
+        let mut kept: Vec<PathBuf> = Vec::new();
+        for r in roots {
+            if !kept.iter().any(|k| r.starts_with(k)) {
+                kept.push(r);
+            }
+        }
+        library = ShaderLibrary::from_paths(&kept);
     }
     run.files = check_files(&walked.files, opts, &library);
     run.files.extend(extra);
@@ -518,7 +528,8 @@ fn lint_or_fix(source: &SourceFile, opts: &CheckOptions, shaders: &ShaderLibrary
             }
             // The report is shown against the text it was made from: the
             // written file after `--fix`, the file on disk with `--diff`.
-            let report = if fixed_text.is_some() {
+            // When nothing changed, the fixer's report is the original's.
+            let report = if fixed_text.is_some() || !changed {
                 outcome.report
             } else {
                 crate::lint_with(source, filter, shaders)

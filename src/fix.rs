@@ -249,12 +249,15 @@ fn syn_parses(text: &str) -> Result<(), String> {
 
 /// The parse state of `text`, the front end's first problem and syn's
 /// error, each with its line and column.
+/// `path` matters for WGSL: imports resolve relative to the file (nearest
+/// module, include files beside it), exactly as when it was linted.
 fn parse_state(
+    path: &Path,
     language: Language,
     text: &str,
     shaders: &ShaderLibrary,
 ) -> (ParseState, Option<String>, Option<String>) {
-    let source = SourceFile::new("<fix>", language, text);
+    let source = SourceFile::new(path, language, text);
     let lowered = crate::lower(&source, shaders);
     let syn_result = match language {
         Language::Rust => Some(syn_parses(text)),
@@ -283,11 +286,12 @@ fn parse_state(
 
 fn compare_parse(
     before: ParseState,
+    path: &Path,
     language: Language,
     fixed: &str,
     shaders: &ShaderLibrary,
 ) -> Result<(), String> {
-    let (after, first, syn_error) = parse_state(language, fixed, shaders);
+    let (after, first, syn_error) = parse_state(path, language, fixed, shaders);
     if after.problems > before.problems || (before.analysed && !after.analysed) {
         return Err(format!(
             "the fixed text does not parse: {}",
@@ -312,8 +316,9 @@ fn compare_parse(
 /// parse problem.
 pub fn verify_reparse(language: Language, original: &str, fixed: &str) -> Result<(), String> {
     let shaders = ShaderLibrary::new();
-    let (before, _, _) = parse_state(language, original, &shaders);
-    compare_parse(before, language, fixed, &shaders)
+    let path = Path::new("<fix>");
+    let (before, _, _) = parse_state(path, language, original, &shaders);
+    compare_parse(before, path, language, fixed, &shaders)
 }
 
 /// What [`fix_source`] did to one file.
@@ -431,9 +436,10 @@ fn fix_loop(
         if n == 0 || new_text == text {
             break;
         }
-        let before =
-            *baseline.get_or_insert_with(|| parse_state(source.language, &original, shaders).0);
-        if let Err(e) = compare_parse(before, source.language, &new_text, shaders) {
+        let before = *baseline.get_or_insert_with(|| {
+            parse_state(&source.path, source.language, &original, shaders).0
+        });
+        if let Err(e) = compare_parse(before, &source.path, source.language, &new_text, shaders) {
             let rules: Vec<&str> = report
                 .diagnostics
                 .iter()

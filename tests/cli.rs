@@ -525,6 +525,28 @@ fn cargo_subcommand_resolves_imports_from_dependencies() {
         "#import dep::util::half\n\n@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return vec4<f32>(half());\n}\n",
     );
     let app = d.path().join("app");
+    // Dependencies are read from the lock file only (`--frozen`): linting
+    // never writes Cargo.lock or downloads anything.
+    let o = cargo_halfpixel(&app, &["halfpixel", "--statistics"]);
+    assert!(
+        !app.join("Cargo.lock").exists(),
+        "cargo halfpixel wrote Cargo.lock"
+    );
+    assert!(
+        all_output(&o).contains("wgsl: 0 analysed, 1 skipped"),
+        "{}",
+        all_output(&o)
+    );
+    let lock = Command::new("cargo")
+        .args(["generate-lockfile", "--offline"])
+        .current_dir(&app)
+        .output()
+        .expect("run cargo");
+    assert!(
+        lock.status.success(),
+        "{}",
+        String::from_utf8_lossy(&lock.stderr)
+    );
     let o = cargo_halfpixel(&app, &["halfpixel", "--statistics"]);
     assert_eq!(code(&o), 0, "{}", all_output(&o));
     assert!(

@@ -133,8 +133,12 @@ fn render_diagnostic<W: WriteColor>(
     let Some(fix) = &diag.fix else {
         return Ok(());
     };
+    let applied = crate::fix::apply_fix(&f.source.text, fix);
     let mut message = fix.message.clone();
-    if let Some(code) = fixed_snippet(f.source, diag) {
+    if let Some(code) = applied
+        .as_ref()
+        .and_then(|(fixed, _)| fixed_snippet(f.source, diag, fixed))
+    {
         message = format!("{message}: `{code}`");
     }
     let mut help = CsDiagnostic::help().with_message(message);
@@ -145,11 +149,7 @@ fn render_diagnostic<W: WriteColor>(
     }
     // A fix that only deletes has nothing to underline in the fixed text.
     let only_deletes = fix.edits.iter().all(|e| e.replacement.is_empty());
-    match diag
-        .fix
-        .as_ref()
-        .and_then(|fix| crate::fix::apply_fix(&f.source.text, fix))
-    {
+    match applied {
         Some((fixed, spans)) if !spans.is_empty() && !only_deletes => {
             let fixed_file = SimpleFile::new(file.name().clone(), fixed.as_str());
             // Underline the changed code in the fixed text: replacements on

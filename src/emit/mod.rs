@@ -271,7 +271,8 @@ pub(crate) fn clamp_span(source: &SourceFile, span: Span) -> Span {
 
 /// The fixed text of the region the fix touches (the primary span widened to
 /// cover every edit), when it is one line: shown inline in a `help:`.
-pub(crate) fn fixed_snippet(source: &SourceFile, diag: &Diagnostic) -> Option<String> {
+/// `fixed` is the whole text with the fix applied ([`crate::fix::apply_fix`]).
+pub(crate) fn fixed_snippet(source: &SourceFile, diag: &Diagnostic, fixed: &str) -> Option<String> {
     let fix = diag.fix.as_ref()?;
     let primary = clamp_span(source, diag.primary.span);
     let mut region = primary;
@@ -281,7 +282,6 @@ pub(crate) fn fixed_snippet(source: &SourceFile, diag: &Diagnostic) -> Option<St
     }
     // Every edit lies inside `region`, so in the fixed text the region
     // starts at the same offset and its length changes by the growth.
-    let (fixed, _) = crate::fix::apply_fix(&source.text, fix)?;
     let end = (region.end + fixed.len()).checked_sub(source.text.len())?;
     let out = fixed.get(region.start..end)?;
     let out = out.trim();

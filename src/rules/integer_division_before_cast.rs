@@ -14,6 +14,7 @@ pub const RULE: Rule = Rule {
 fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
     for f in ctx.functions() {
         let a = Analysis::new(f, ctx.source);
+        let remainders = std::cell::OnceCell::new();
         for cast in f.ids() {
             let ExprKind::Cast(inner) = a.kind(cast) else {
                 continue;
@@ -43,7 +44,9 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             };
             if !a.extent_matches(&index, &extent)
                 || !plain_axis_index(&a, &index)
-                || splits_linear_index(&a, num, den)
+                || remainders
+                    .get_or_init(|| remainder_keys(&a))
+                    .contains(&(a.key(num), a.key(den)))
             {
                 continue;
             }
@@ -54,15 +57,16 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
     }
 }
 
-/// `n / w` beside `n % w` in the same function: `n` is a linear index split
-/// into a row and a column (`gid.x / width`, `gid.x % width`), so the
-/// integer division is deliberate.
-fn splits_linear_index(a: &Analysis, num: ExprId, den: ExprId) -> bool {
-    let (num_key, den_key) = (a.key(num), a.key(den));
-    a.f.ids().any(|id| match a.kind(id) {
-        ExprKind::Binary(BinOp::Rem, l, r) => a.key(*l) == num_key && a.key(*r) == den_key,
-        _ => false,
-    })
+/// The `(n, w)` of every `n % w` in the function. `n / w` beside `n % w`
+/// splits a linear index into a row and a column (`gid.x / width`,
+/// `gid.x % width`): that integer division is deliberate.
+fn remainder_keys(a: &Analysis) -> std::collections::HashSet<(String, String)> {
+    a.f.ids()
+        .filter_map(|id| match a.kind(id) {
+            ExprKind::Binary(BinOp::Rem, l, r) => Some((a.key(*l), a.key(*r))),
+            _ => None,
+        })
+        .collect()
 }
 
 /// A linear index (`i` over a flat buffer, divided by `width` to get a row)
