@@ -1034,28 +1034,40 @@ impl<'a> Analysis<'a> {
             && !matches!(words(text).last().map(|s| s.as_str()), Some("i" | "j"))
     }
 
-    /// True when the function also normalizes `index + 1` by the same
-    /// extent: the pair `i / n`, `(i + 1) / n` maps cell edges, not centers.
-    pub fn is_edge_pair(&self, m: &Mapping) -> bool {
-        let Some(b) = self.index_binding(m.index.expr) else {
-            return false;
-        };
-        self.f.ids().any(|id| {
+    /// Every `(b, extent)` such that the function normalizes `b + 1` by
+    /// `extent`: with it, `b / extent` and `(b + 1) / extent` map the two
+    /// edges of a cell, not its center. Computed once per function.
+    pub fn edge_pairs(&self) -> std::collections::HashSet<(BindingId, String)> {
+        let mut out = std::collections::HashSet::new();
+        for id in self.f.ids() {
             let ExprKind::Binary(BinOp::Add, l, r) = self.kind(id) else {
-                return false;
+                continue;
             };
-            let (l, r) = (self.strip(*l), *r);
-            if self.kind(l) != &ExprKind::Var(b) || !self.is_literal(r, 1.0) {
-                return false;
+            let ExprKind::Var(b) = self.kind(self.strip(*l)) else {
+                continue;
+            };
+            if !self.is_literal(*r, 1.0) {
+                continue;
             }
-            // the `i + 1` is itself divided by an extent with the same key
             let root = self.product_root(self.through_conversions(id));
-            let factors = self.factors(root);
-            factors.den.iter().any(|&d| {
-                self.extent(self.split_minus_one(d).0)
-                    .is_some_and(|e| e.key == m.extent.key)
-            })
-        })
+            for d in self.factors(root).den {
+                if let Some(e) = self.extent(self.split_minus_one(d).0) {
+                    out.insert((*b, e.key));
+                }
+            }
+        }
+        out
+    }
+
+    /// True when the function also normalizes `index + 1` by the same
+    /// extent (see [`Analysis::edge_pairs`]).
+    pub fn is_edge_pair(
+        &self,
+        m: &Mapping,
+        edges: &std::collections::HashSet<(BindingId, String)>,
+    ) -> bool {
+        self.index_binding(m.index.expr)
+            .is_some_and(|b| edges.contains(&(b, m.extent.key.clone())))
     }
 
     /// Walks up from `id` through parentheses and conversions.

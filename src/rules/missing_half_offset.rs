@@ -13,12 +13,13 @@ pub const RULE: Rule = Rule {
 fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
     for f in ctx.functions() {
         let a = Analysis::new(f, ctx.source);
+        let edges = std::cell::OnceCell::new();
         for root in a.product_roots() {
             let Some(m) = a.mapping(root, &|a, n| a.index(n)) else {
                 continue;
             };
             if m.minus_one.is_some()
-                || a.is_edge_pair(&m)
+                || a.is_edge_pair(&m, edges.get_or_init(|| a.edge_pairs()))
                 || a.unknown_additive_term(root).is_some()
             {
                 continue;
