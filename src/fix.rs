@@ -321,6 +321,16 @@ pub fn verify_reparse(language: Language, original: &str, fixed: &str) -> Result
     compare_parse(before, path, language, fixed, &shaders)
 }
 
+/// The rules whose findings in `report` offer a fix `opts` would apply.
+fn offering_rules<'r>(report: &'r FileReport, opts: &FixOptions) -> Vec<&'r str> {
+    report
+        .diagnostics
+        .iter()
+        .filter(|d| d.fix.as_ref().is_some_and(|f| applicable(f, opts)))
+        .map(|d| d.rule)
+        .collect()
+}
+
 /// What [`fix_source`] did to one file.
 #[derive(Clone, Debug)]
 pub struct FixOutcome {
@@ -418,12 +428,7 @@ fn fix_loop(
             break;
         }
         if passes == MAX_PASSES {
-            let rules: Vec<&str> = report
-                .diagnostics
-                .iter()
-                .filter(|d| d.fix.as_ref().is_some_and(|f| applicable(f, opts)))
-                .map(|d| d.rule)
-                .collect();
+            let rules = offering_rules(&report, opts);
             return fail(
                 format!(
                     "fixes did not converge after {MAX_PASSES} passes (still offered by: {})",
@@ -440,12 +445,7 @@ fn fix_loop(
             parse_state(&source.path, source.language, &original, shaders).0
         });
         if let Err(e) = compare_parse(before, &source.path, source.language, &new_text, shaders) {
-            let rules: Vec<&str> = report
-                .diagnostics
-                .iter()
-                .filter(|d| d.fix.as_ref().is_some_and(|f| applicable(f, opts)))
-                .map(|d| d.rule)
-                .collect();
+            let rules = offering_rules(&report, opts);
             return fail(
                 format!("{e} (after applying fixes from: {})", rules.join(", ")),
                 passes + 1,

@@ -83,6 +83,22 @@ impl<'a> Analysis<'a> {
         &self.f.bindings[id]
     }
 
+    /// Expressions that can stand where a parenthesized expression stood
+    /// (operands a fix can write without adding parentheses).
+    pub fn is_atom(&self, id: ExprId) -> bool {
+        matches!(
+            self.kind(id),
+            ExprKind::Var(_)
+                | ExprKind::Name(_)
+                | ExprKind::Field(..)
+                | ExprKind::Method(..)
+                | ExprKind::Call(..)
+                | ExprKind::Index(..)
+                | ExprKind::Paren(_)
+                | ExprKind::Lit { .. }
+        )
+    }
+
     /// Looks through parentheses.
     pub fn unparen(&self, mut id: ExprId) -> ExprId {
         while let ExprKind::Paren(inner) = self.kind(id) {

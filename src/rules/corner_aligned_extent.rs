@@ -196,7 +196,7 @@ fn minus_one(a: &Analysis, d: ExprId, index: &Index) -> Option<MinusOne> {
             if !is_one(a, *one) {
                 return None;
             }
-            let edits = if is_atom(a, *e) {
+            let edits = if a.is_atom(*e) {
                 vec![Edit {
                     span: a.span(s),
                     replacement: a.text(*e).to_string(),
@@ -244,28 +244,13 @@ fn is_one(a: &Analysis, id: ExprId) -> bool {
     }
 }
 
-/// Expressions that can stand where a parenthesized expression stood.
-fn is_atom(a: &Analysis, id: ExprId) -> bool {
-    matches!(
-        a.kind(id),
-        ExprKind::Var(_)
-            | ExprKind::Name(_)
-            | ExprKind::Field(..)
-            | ExprKind::Method(..)
-            | ExprKind::Call(..)
-            | ExprKind::Index(..)
-            | ExprKind::Paren(_)
-            | ExprKind::Lit { .. }
-    )
-}
-
 /// Replaces `E - 1` by `E`, dropping the parentheses around it where the
 /// result reads cleanly (`(w - 1) as f32` → `w as f32`).
 fn drop_minus_one(a: &Analysis, sub: ExprId, e: ExprId) -> Edit {
     let text = a.text(e).to_string();
     if let Some(p) = a.f.parent(sub) {
         if matches!(a.kind(p), ExprKind::Paren(_)) {
-            let clean = is_atom(a, e)
+            let clean = a.is_atom(e)
                 || (matches!(a.kind(e), ExprKind::Cast(_))
                     && a.f.parent(p).is_some_and(|gp| {
                         matches!(a.kind(gp), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))

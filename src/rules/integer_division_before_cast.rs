@@ -171,18 +171,7 @@ fn fix_edits(
     let operand = |id: ExprId| -> String {
         let id = if is_call { a.unparen(id) } else { id };
         let text = a.text(id);
-        let atomic = matches!(
-            a.kind(id),
-            ExprKind::Var(_)
-                | ExprKind::Name(_)
-                | ExprKind::Lit { .. }
-                | ExprKind::Field(..)
-                | ExprKind::Method(..)
-                | ExprKind::Call(..)
-                | ExprKind::Paren(_)
-                | ExprKind::Index(..)
-        );
-        if (is_as || is_method) && !atomic {
+        if (is_as || is_method) && !a.is_atom(id) {
             format!("{prefix}({text}){suffix}")
         } else {
             format!("{prefix}{text}{suffix}")
