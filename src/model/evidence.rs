@@ -708,6 +708,31 @@ fn is_splat(name: &str) -> bool {
     name.ends_with("splat")
 }
 
+/// A function or method that rounds, clamps or converts a value rather than
+/// evaluating a function of it (`floor`, `min`, `as_uvec2`, `try_into`).
+pub fn is_conversion_fn(name: &str) -> bool {
+    let last = name.rsplit("::").next().unwrap_or(name);
+    matches!(
+        last,
+        "floor"
+            | "ceil"
+            | "round"
+            | "trunc"
+            | "min"
+            | "max"
+            | "clamp"
+            | "abs"
+            | "into"
+            | "from"
+            | "try_from"
+            | "try_into"
+            | "unwrap"
+            | "expect"
+            | "clone"
+    ) || last.starts_with("as_")
+        || last.starts_with("to_")
+}
+
 pub fn is_vector_constructor(name: &str) -> bool {
     let last = last_segment(name);
     matches!(
@@ -1095,6 +1120,76 @@ impl<'a> Analysis<'a> {
             }
         }
         id
+    }
+
+    /// Does the value of `root` become, through a function evaluated at it,
+    /// a subscript of a grid that the index `index` also subscripts? `let t
+    /// = x / (W - 1); let y = f(t); plot[row(y)][x] = '*'`: the loop plots
+    /// the graph of `f`, and the samples of a graph include both ends. An
+    /// image's `put_pixel(x, row(y), …)` is a subscript too.
+    pub fn plots_graph(&self, root: ExprId, index: BindingId) -> bool {
+        let mut stack = vec![(root, false, 0)];
+        let mut seen = std::collections::HashSet::new();
+        while let Some((mut id, mut evaluated, hops)) = stack.pop() {
+            while let Some(p) = self.f.parent(id) {
+                match self.kind(p) {
+                    ExprKind::Paren(_) | ExprKind::Cast(_) | ExprKind::Neg(_) => {}
+                    ExprKind::Binary(op, ..) if !op.is_comparison() && *op != BinOp::Other => {}
+                    ExprKind::Call(name, _) => {
+                        evaluated |= !is_vector_constructor(name) && !is_conversion_fn(name)
+                    }
+                    ExprKind::Method(_, name, args)
+                        if args.contains(&id)
+                            && matches!(
+                                name.as_str(),
+                                "put_pixel" | "get_pixel_mut" | "blend_pixel" | "set_pixel"
+                            ) =>
+                    {
+                        if evaluated && args.iter().any(|&a| a != id && self.mentions(a, index)) {
+                            return true;
+                        }
+                        break;
+                    }
+                    ExprKind::Method(_, name, _) => evaluated |= !is_conversion_fn(name),
+                    ExprKind::Index(_, i) if *i == id => {
+                        if evaluated && self.subscripts(p).any(|s| self.mentions(s, index)) {
+                            return true;
+                        }
+                        break;
+                    }
+                    _ => break,
+                }
+                id = p;
+            }
+            if hops < MAX_DEPTH {
+                if let Some(b) = self.let_bound_to(id) {
+                    for u in self.f.uses(b) {
+                        if seen.insert(u) {
+                            stack.push((u, evaluated, hops + 1));
+                        }
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// Every subscript of the chain `grid[a][b]…` that `id` is a part of.
+    fn subscripts(&self, mut id: ExprId) -> impl Iterator<Item = ExprId> + '_ {
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Index(base, _) if *base == id => id = p,
+                _ => break,
+            }
+        }
+        std::iter::successors(Some(id), move |&e| match self.kind(e) {
+            ExprKind::Index(base, _) => Some(*base),
+            _ => None,
+        })
+        .filter_map(move |e| match self.kind(e) {
+            ExprKind::Index(_, i) => Some(*i),
+            _ => None,
+        })
     }
 
     /// The binding an index expression reads, looking through conversions.

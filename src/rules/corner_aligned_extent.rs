@@ -81,6 +81,11 @@ fn find(a: &Analysis, root: ExprId) -> Option<((ExprId, ExprId), Diagnostic)> {
     if other_extent {
         return None;
     }
+    if a.index_binding(ix.index.expr)
+        .is_some_and(|b| a.plots_graph(root, b))
+    {
+        return None;
+    }
     Some(((ix.factor, m1.factor), diagnostic(a, root, &ix, &m1)))
 }
 
