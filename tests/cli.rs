@@ -555,3 +555,77 @@ fn cargo_subcommand_resolves_imports_from_dependencies() {
         all_output(&o)
     );
 }
+
+/// The value of `key:` in the single hook of `.pre-commit-hooks.yaml`.
+fn hook_field(key: &str) -> String {
+    let yaml = include_str!("../.pre-commit-hooks.yaml");
+    let prefix = format!("{key}:");
+    yaml.lines()
+        .map(|l| l.trim_start_matches(['-', ' ']))
+        .find_map(|l| l.strip_prefix(&prefix))
+        .unwrap_or_else(|| panic!("`{key}` in .pre-commit-hooks.yaml"))
+        .trim()
+        .to_string()
+}
+
+/// What pre-commit runs: the hook's `entry`, then every staged file its
+/// `files` pattern matches.
+fn run_hook(dir: &Path, staged: &[&str]) -> Output {
+    let files = regex::Regex::new(&hook_field("files")).unwrap();
+    let entry = hook_field("entry");
+    let mut words = entry.split_whitespace();
+    assert_eq!(
+        words.next(),
+        Some("halfpixel"),
+        "the hook runs the installed binary"
+    );
+    let args: Vec<&str> = words
+        .chain(staged.iter().copied().filter(|f| files.is_match(f)))
+        .collect();
+    halfpixel(dir, &args)
+}
+
+#[test]
+fn pre_commit_hook_fails_on_findings_and_passes_clean_files() {
+    let d = tmp();
+    write(
+        d.path(),
+        "src/camera.rs",
+        include_str!("../examples/camera.rs"),
+    );
+    write(d.path(), "src/clean.rs", CLEAN);
+    write(
+        d.path(),
+        "shaders/blit.wgsl",
+        include_str!("../examples/shader.wgsl"),
+    );
+    write(d.path(), "notes.txt", "not Rust (\n");
+    write(d.path(), "README.md", "# not Rust either (\n");
+
+    let o = run_hook(
+        d.path(),
+        &[
+            "src/camera.rs",
+            "shaders/blit.wgsl",
+            "notes.txt",
+            "README.md",
+        ],
+    );
+    let out = stdout(&o);
+    assert_eq!(code(&o), 1, "{}", all_output(&o));
+    assert!(
+        out.lines().any(|l| l.starts_with("src/camera.rs:")),
+        "{out}"
+    );
+    assert!(
+        out.lines().any(|l| l.starts_with("shaders/blit.wgsl:")),
+        "{out}"
+    );
+    assert!(
+        !out.contains("notes.txt") && !out.contains("README.md"),
+        "{out}"
+    );
+
+    let o = run_hook(d.path(), &["src/clean.rs", "notes.txt"]);
+    assert_eq!(code(&o), 0, "{}", all_output(&o));
+}
