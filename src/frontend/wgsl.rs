@@ -44,7 +44,7 @@ pub use library::ShaderLibrary;
 
 use super::Lowered;
 use crate::model::Model;
-use crate::source::{SourceFile, Span};
+use crate::source::{Language, SourceFile, Span};
 use crate::Problem;
 use preprocess::Defs;
 
@@ -79,13 +79,6 @@ pub fn lower_embedded(text: &str, offset_in_file: usize, library: &ShaderLibrary
         p.span = p.span.map(|s| s.shifted(offset_in_file));
     }
     l
-}
-
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
 }
 
 fn missing_enable(message: &str) -> Option<&str> {
@@ -311,7 +304,8 @@ fn explain(
     let message = e.message().to_string();
     match span {
         Some(r) if r.start < composed.limit => {
-            let (line, col) = line_col(text, r.start);
+            let at = SourceFile::new("", Language::Wgsl, text).line_col(r.start);
+            let (line, col) = (at.line, at.column);
             let what = &composed.text[r.clone()];
             let unresolved = composed
                 .unresolved
