@@ -1,8 +1,9 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
 use crate::model::evidence::{is_tile_size_name, words, Analysis};
-use crate::model::{BinOp, ExprId, ExprKind, Origin};
+use crate::model::{BinOp, BindingId, ExprId, ExprKind, Origin};
 use crate::source::{Language, Span};
+use std::collections::BTreeMap;
 
 pub const RULE: Rule = Rule {
     id: "truncating-coordinate-cast",
@@ -15,6 +16,7 @@ pub const RULE: Rule = Rule {
 fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
     for f in ctx.functions() {
         let a = Analysis::new(f, ctx.source);
+        let mut splits: BTreeMap<BindingId, Vec<ExprId>> = BTreeMap::new();
         for id in f.ids() {
             let ExprKind::Cast(inner) = a.kind(id) else {
                 continue;
@@ -25,12 +27,165 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             if clamped_at_zero(&a, id) {
                 continue;
             }
-            let Some(found) = tile_coordinate(&a, *inner) else {
-                continue;
-            };
-            out.push(diagnostic(&a, id, *inner, found));
+            match tile_coordinate(&a, *inner) {
+                Some(found) => out.push(diagnostic(&a, id, *inner, found)),
+                None => {
+                    if let ExprKind::Var(b) = a.kind(a.unparen(*inner)) {
+                        splits.entry(*b).or_default().push(id);
+                    }
+                }
+            }
+        }
+        for (b, casts) in splits {
+            if let Some(d) = split_coordinate(&a, b, &casts) {
+                out.push(d);
+            }
         }
     }
+}
+
+/// `plot(x, fy as i32, 1.0 - fy.fract())`: a coordinate split into a pixel
+/// and a coverage weight, as Wu's lines and bilinear filters do. Both halves
+/// truncate toward zero, so a negative coordinate lands on the wrong pixel
+/// with weights outside `[0, 1]`. Reported once per coordinate, with a fix
+/// that floors every cast and rewrites every `fract()` as `v - v.floor()`.
+fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diagnostic> {
+    if a.language() != Language::Rust {
+        // WGSL's `fract(v)` is `v - floor(v)` already.
+        return None;
+    }
+    let fracts: Vec<ExprId> =
+        a.f.uses(b)
+            .filter_map(|u| {
+                let p = a.f.parent(u)?;
+                match a.kind(p) {
+                    ExprKind::Method(recv, name, args)
+                        if *recv == u && name == "fract" && args.is_empty() =>
+                    {
+                        Some(p)
+                    }
+                    _ => None,
+                }
+            })
+            .collect();
+    if fracts.is_empty() || a.binding(b).ty.is_int() || sign_tested(a, b) {
+        return None;
+    }
+    let negative = split_can_be_negative(a, b)?;
+    let name = a.binding(b).name.clone();
+    let first = casts[0];
+    let mut edits = Vec::new();
+    for &c in casts {
+        if let ExprKind::Cast(inner) = a.kind(c) {
+            let end = a.span(*inner).end;
+            edits.push(Edit {
+                span: Span::new(end, end),
+                replacement: ".floor()".into(),
+            });
+        }
+    }
+    for &fr in &fracts {
+        let operand = a.f.parent(fr).is_some_and(|p| {
+            matches!(
+                a.kind(p),
+                ExprKind::Binary(..) | ExprKind::Neg(_) | ExprKind::Cast(_) | ExprKind::Method(..)
+            )
+        });
+        let weight = format!("{name} - {name}.floor()");
+        edits.push(Edit {
+            span: a.span(fr),
+            replacement: if operand {
+                format!("({weight})")
+            } else {
+                weight
+            },
+        });
+    }
+    let mut d = Diagnostic::new(
+        RULE.id,
+        RULE.level,
+        format!(
+            "coordinate `{name}` is split into a pixel and a weight by truncation instead of floor"
+        ),
+        a.span(first),
+    )
+    .with_primary_label("`as` truncates toward zero: -0.8 becomes 0, not -1");
+    for &c in &casts[1..] {
+        d = d.with_label(a.span(c), "truncated here too");
+    }
+    for &fr in &fracts {
+        d = d.with_label(
+            a.span(fr),
+            "`fract()` truncates too: it is the weight of that pixel",
+        );
+    }
+    Some(
+        d.with_label(negative.span, negative.message)
+            .with_note(format!(
+                "for `{name} = -0.8` the pixel is 0 with weight 1.8 and its neighbour 1 with weight -0.8; with `floor` it is pixel -1 with weight 0.8 and pixel 0 with 0.2"
+            ))
+            .with_fix(Fix {
+                message: format!("floor `{name}` before the cast and take `{name} - {name}.floor()` as the weight"),
+                applicability: Applicability::Safe,
+                edits,
+            }),
+    )
+}
+
+/// `v.is_sign_negative()`, `v < 0.0`: the code has a branch for negative values.
+fn sign_tested(a: &Analysis, b: BindingId) -> bool {
+    a.f.uses(b).any(|u| {
+        let Some(p) = a.f.parent(u) else {
+            return false;
+        };
+        match a.kind(p) {
+            ExprKind::Method(_, name, _) => {
+                matches!(
+                    name.as_str(),
+                    "is_sign_negative" | "is_sign_positive" | "signum"
+                )
+            }
+            ExprKind::Binary(op, l, r) if op.is_comparison() => {
+                let other = if *l == u { *r } else { *l };
+                a.literal(other) == Some(0.0)
+            }
+            _ => false,
+        }
+    })
+}
+
+/// Evidence that a split coordinate can be negative: its initial value can,
+/// or it is stepped by a value that can (`fy += gradient` with a gradient
+/// from a difference).
+fn split_can_be_negative(a: &Analysis, b: BindingId) -> Option<Label> {
+    let binding = a.binding(b);
+    if binding.ty.is_unsigned_int() {
+        return None;
+    }
+    if let Origin::Let { init: Some(init) } = binding.origin {
+        if let Some(l) = can_be_negative(a, init, 0) {
+            return Some(l);
+        }
+    }
+    if binding.origin == Origin::Param {
+        return can_be_negative(a, a.f.uses(b).next()?, 0);
+    }
+    a.f.ids().find_map(|id| match a.kind(id) {
+        ExprKind::Assign(op @ (BinOp::Add | BinOp::Sub), l, r)
+            if a.kind(a.unparen(*l)) == &ExprKind::Var(b) =>
+        {
+            let steps_down = *op == BinOp::Sub || can_be_negative(a, *r, 0).is_some();
+            steps_down.then(|| Label {
+                span: a.span(id),
+                message: format!(
+                    "`{}` steps `{}` by a value that can be negative",
+                    a.text(id),
+                    binding.name
+                ),
+            })
+        }
+        _ => None,
+    })
 }
 
 struct Found {
@@ -164,8 +319,11 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
                 message: format!("`{}` is a difference, it can be negative", a.text(id)),
             })
         }
-        ExprKind::Binary(BinOp::Add, l, r) => {
+        ExprKind::Binary(BinOp::Add | BinOp::Mul | BinOp::Div, l, r) => {
             can_be_negative(a, *l, depth + 1).or_else(|| can_be_negative(a, *r, depth + 1))
+        }
+        ExprKind::Cast(inner) if !a.f.exprs[*inner].ty.is_unsigned_int() => {
+            can_be_negative(a, *inner, depth + 1)
         }
         ExprKind::Neg(_) => Some(Label {
             span: a.span(id),
