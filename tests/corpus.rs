@@ -191,30 +191,34 @@ fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -
             fixed_file.display()
         )),
     }
-    // What the rule could fix in the original, it must not report after.
-    let fixable = report.diagnostics.iter().any(|d| {
-        d.rule == case.rule
-            && d.fix
-                .as_ref()
-                .is_some_and(|f| halfpixel::fix::applicable(f, &opts))
-    });
-    if fixable {
-        let still: Vec<usize> = outcome
-            .report
-            .diagnostics
-            .iter()
-            .filter(|d| d.rule == case.rule)
-            .map(|d| {
-                let fixed_src = SourceFile::new(&case.path, case.language, outcome.fixed.clone());
-                fixed_src.line_col(d.primary.span.start).line
-            })
-            .collect();
-        if !still.is_empty() {
-            failures.push(format!(
-                "Fix: after fixing, {} still reports lines {still:?}",
-                case.rule
-            ));
-        }
+    // What the rule could fix in the original, it must not report after;
+    // findings without an applicable fix stay.
+    let unfixable = report
+        .diagnostics
+        .iter()
+        .filter(|d| {
+            d.rule == case.rule
+                && !d
+                    .fix
+                    .as_ref()
+                    .is_some_and(|f| halfpixel::fix::applicable(f, &opts))
+        })
+        .count();
+    let still: Vec<usize> = outcome
+        .report
+        .diagnostics
+        .iter()
+        .filter(|d| d.rule == case.rule)
+        .map(|d| {
+            let fixed_src = SourceFile::new(&case.path, case.language, outcome.fixed.clone());
+            fixed_src.line_col(d.primary.span.start).line
+        })
+        .collect();
+    if still.len() != unfixable {
+        failures.push(format!(
+            "Fix: after fixing, {} still reports lines {still:?}, but only {unfixable} finding(s) had no fix",
+            case.rule
+        ));
     }
     failures
 }

@@ -881,6 +881,15 @@ impl Lowerer {
     }
 
     fn method(&mut self, m: &syn::ExprMethodCall) -> ExprId {
+        if let Some((value, ty)) = fallible_numeric_cast(m) {
+            let inner = self.expr(value);
+            let span = self.join(self.at(inner), self.tok(m.paren_token.span.join()));
+            let span = match &*m.receiver {
+                syn::Expr::Call(c) => self.join(self.span(&*c.func), span),
+                _ => span,
+            };
+            return self.push(ExprKind::Cast(inner), span, ty);
+        }
         let recv = self.expr(&m.receiver);
         let span = self.join(self.at(recv), self.tok(m.paren_token.span.join()));
         let name = m.method.to_string();
@@ -1098,6 +1107,31 @@ fn arith_type(a: Ty, b: Ty) -> Ty {
 }
 
 /// `f32::from(x)`, `f64::from(x)`: conversions.
+/// num-traits' conversions, `NumCast::from(v).unwrap()`,
+/// `num_traits::cast(v).unwrap()` and `v.to_f32().unwrap()`: the value
+/// converted, and the target type when the call names it.
+fn fallible_numeric_cast(m: &syn::ExprMethodCall) -> Option<(&syn::Expr, Ty)> {
+    if !matches!(m.method.to_string().as_str(), "unwrap" | "expect") {
+        return None;
+    }
+    match &*m.receiver {
+        syn::Expr::Call(c) if c.args.len() == 1 => {
+            let syn::Expr::Path(p) = &*c.func else {
+                return None;
+            };
+            let name = path_name(&p.path);
+            let last = name.rsplit("::").next().unwrap_or(&name);
+            (last == "from" || name == "cast" || name == "num_traits::cast")
+                .then(|| (&c.args[0], Ty::UNKNOWN))
+        }
+        syn::Expr::MethodCall(inner) if inner.args.is_empty() => {
+            matches!(inner.method.to_string().as_str(), "to_f32" | "to_f64")
+                .then(|| (&*inner.receiver, Ty::FLOAT))
+        }
+        _ => None,
+    }
+}
+
 fn conversion_target(name: &str) -> Option<Ty> {
     match name {
         "f32::from" | "f64::from" => Some(Ty::FLOAT),

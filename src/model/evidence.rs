@@ -414,6 +414,12 @@ impl<'a> Analysis<'a> {
         match self.kind(stripped) {
             ExprKind::Var(b) => {
                 let binding = self.binding(b.to_owned());
+                // `let height = img.height() - 1;` names an extent minus one.
+                if let Some(init) = self.let_init(*b) {
+                    if self.split_minus_one(init).1.is_some() {
+                        return None;
+                    }
+                }
                 if let Some(axis) = extent_name_axis(&binding.name) {
                     return make(axis);
                 }

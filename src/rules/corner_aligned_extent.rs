@@ -194,14 +194,16 @@ fn minus_one(a: &Analysis, d: ExprId, index: &Index) -> Option<MinusOne> {
         }
         ExprKind::Var(b) => {
             // `let wm1 = w - 1;` … `x / wm1 as f32`: replace the use, not the let.
-            let init = a.strip(a.let_init(*b)?);
+            let declared = a.unparen(a.let_init(*b)?);
+            let init = a.strip(declared);
             let ExprKind::Binary(BinOp::Sub, e, one) = a.kind(init) else {
                 return None;
             };
             if !is_one(a, *one) {
                 return None;
             }
-            let edits = if a.is_atom(*e) {
+            // `let wm1 = (w - 1) as f32;`: the use needs the conversion too.
+            let edits = if a.is_atom(*e) && declared == init {
                 vec![Edit {
                     span: a.span(s),
                     replacement: a.text(*e).to_string(),
@@ -306,6 +308,11 @@ fn diagnostic(a: &Analysis, root: ExprId, ix: &IndexFactor, m1: &MinusOne) -> Di
     }
     d = d.with_note(quantify(a, root, ix, m1, extent_text));
     if m1.edits.is_empty() {
+        return d;
+    }
+    // `NumCast::from(x).unwrap()` converts to a type the source does not
+    // name: `+ 0.5` may not type-check there.
+    if ix.bare && !a.f.exprs[ix.factor].ty.is_float() {
         return d;
     }
     let mut edits = m1.edits.clone();
