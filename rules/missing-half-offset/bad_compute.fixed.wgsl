@@ -35,3 +35,15 @@ fn tiles(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_id) li
     let uv = (vec2<f32>(p) + 0.5) / vec2<f32>(dims); //~ missing-half-offset
     textureStore(output, vec2<i32>(p), vec4<f32>(uv, 0.0, 1.0));
 }
+
+@group(0) @binding(2) var noise: texture_2d<f32>;
+@group(0) @binding(3) var noise_sampler: sampler;
+
+@compute @workgroup_size(8, 8)
+fn dither(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let noise_size = textureDimensions(noise);
+    let tile = gid.xy % noise_size;
+    let noise_uv = (vec2<f32>(tile) + 0.5) / vec2<f32>(noise_size); //~ missing-half-offset
+    let n = textureSampleLevel(noise, noise_sampler, noise_uv, 0.0);
+    textureStore(output, vec2<i32>(gid.xy), n);
+}

@@ -362,8 +362,27 @@ impl<'a> Analysis<'a> {
             Origin::Let { init: Some(init) } if !binding.mutated => {
                 // `let x = i % width;` — a column from a linear index.
                 let init_r = self.unparen(*init);
-                if let ExprKind::Binary(BinOp::Rem, _, m) = self.kind(init_r) {
-                    if self.f.exprs[init_r].ty.is_int() {
+                if let ExprKind::Binary(BinOp::Rem, l, m) = self.kind(init_r) {
+                    let ty = self.f.exprs[init_r].ty;
+                    if ty.is_int() && ty.width > 1 {
+                        // `let c = gid.xy % dims;` — a pixel wrapped into a tile.
+                        let wrapped = self.index_at(*l, depth + 1)?;
+                        let ext = self.extent(*m)?;
+                        return (wrapped.width == ty.width).then(|| Index {
+                            expr: use_site,
+                            axis: Axis::Any,
+                            extent: Some(ext.expr),
+                            evidence: Label {
+                                span: self.span(init_r),
+                                message: format!(
+                                    "`{name}` is a pixel index wrapped into `{}` here",
+                                    self.text(*m)
+                                ),
+                            },
+                            width: ty.width,
+                        });
+                    }
+                    if ty.is_int() {
                         if let Some(ext) = self.extent(*m) {
                             return Some(Index {
                                 expr: use_site,
