@@ -20,3 +20,24 @@ pub fn shade(img: &mut image::RgbImage, noise: &Noise) {
         *px = image::Rgb([(n * 255.0) as u8; 3]);
     }
 }
+
+pub fn colormap_fill(img: &mut image::RgbImage, colormap: impl Fn(f32) -> image::Rgb<u8>) {
+    let (w, h) = img.dimensions();
+    for y in 0..h {
+        for x in 0..w {
+            let t = (x as f32 + 0.5) / w as f32; //~ corner-aligned-extent
+            let c = colormap(t);
+            img.put_pixel(x, y, c);
+        }
+    }
+}
+
+pub fn ripple(dst: &mut [u8], src: &[u8], w: usize, h: usize) {
+    for y in 0..h {
+        for x in 0..w {
+            let u = (x as f32 + 0.5) / w as f32; //~ corner-aligned-extent
+            let dy = ((u * 6.28).sin() * 4.0) as usize;
+            dst[y * w + x] = src[(y + dy).min(h - 1) * w + x];
+        }
+    }
+}

@@ -433,12 +433,6 @@ impl<'a> Analysis<'a> {
         match self.kind(stripped) {
             ExprKind::Var(b) => {
                 let binding = self.binding(b.to_owned());
-                // `let height = img.height() - 1;` names an extent minus one.
-                if let Some(init) = self.let_init(*b) {
-                    if self.split_minus_one(init).1.is_some() {
-                        return None;
-                    }
-                }
                 if let Some(axis) = extent_name_axis(&binding.name) {
                     return make(axis);
                 }
@@ -1080,11 +1074,22 @@ impl<'a> Analysis<'a> {
         })
     }
 
-    /// `(w - 1) as f32` → (`w`, Some(`w - 1`)); `w as f32` → (`w`, None).
+    /// `(w - 1) as f32` → (`w`, Some(`w - 1`)); `w as f32` → (`w`, None);
+    /// `height` with `let height = img.height() - 1;` → (`img.height()`,
+    /// Some(`img.height() - 1`)).
     pub fn split_minus_one(&self, d: ExprId) -> (ExprId, Option<ExprId>) {
         let inner = self.strip(d);
         match self.kind(inner) {
             ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => (*e, Some(inner)),
+            ExprKind::Var(b) => match self.let_init(*b).map(|i| self.strip(i)) {
+                Some(init) => match self.kind(init) {
+                    ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => {
+                        (*e, Some(init))
+                    }
+                    _ => (d, None),
+                },
+                None => (d, None),
+            },
             _ => (d, None),
         }
     }
@@ -1151,7 +1156,8 @@ impl<'a> Analysis<'a> {
     /// a subscript of a grid that the index `index` also subscripts? `let t
     /// = x / (W - 1); let y = f(t); plot[row(y)][x] = '*'`: the loop plots
     /// the graph of `f`, and the samples of a graph include both ends. An
-    /// image's `put_pixel(x, row(y), …)` is a subscript too.
+    /// image's `put_pixel(x, row(y), …)` is a subscript too. The row must
+    /// not read another pixel index: `src[(y + dy) * w + x]` is a lookup.
     pub fn plots_graph(&self, root: ExprId, index: BindingId) -> bool {
         let mut stack = vec![(root, false, 0)];
         let mut seen = std::collections::HashSet::new();
@@ -1170,14 +1176,29 @@ impl<'a> Analysis<'a> {
                                 "put_pixel" | "get_pixel_mut" | "blend_pixel" | "set_pixel"
                             ) =>
                     {
-                        if evaluated && args.iter().any(|&a| a != id && self.mentions(a, index)) {
+                        // `put_pixel(x, row, colour)`: the value is one
+                        // coordinate, the index the other.
+                        let other = match args.as_slice() {
+                            [a0, a1, ..] if *a0 == id => Some(*a1),
+                            [a0, a1, ..] if *a1 == id => Some(*a0),
+                            _ => None,
+                        };
+                        if evaluated
+                            && other.is_some_and(|o| self.mentions(o, index))
+                            && !self.names_another_index(id, index)
+                        {
                             return true;
                         }
                         break;
                     }
                     ExprKind::Method(_, name, _) => evaluated |= !is_conversion_fn(name),
                     ExprKind::Index(_, i) if *i == id => {
-                        if evaluated && self.subscripts(p).any(|s| self.mentions(s, index)) {
+                        // `plot[row][x]`, `buf[row * w + x]`; not a read
+                        // displaced from another row, `src[(y + dy) * w + x]`.
+                        if evaluated
+                            && self.subscripts(p).any(|s| self.mentions(s, index))
+                            && !self.names_another_index(id, index)
+                        {
                             return true;
                         }
                         break;
@@ -1195,6 +1216,20 @@ impl<'a> Analysis<'a> {
                     }
                 }
             }
+        }
+        false
+    }
+
+    /// Does `id` read a pixel index other than `index` (`y` in `(y + dy) * w + x`)?
+    fn names_another_index(&self, id: ExprId, index: BindingId) -> bool {
+        let mut stack = vec![id];
+        while let Some(e) = stack.pop() {
+            if let ExprKind::Var(b) = self.kind(e) {
+                if *b != index && self.index(e).is_some() {
+                    return true;
+                }
+            }
+            stack.extend(self.f.children(e));
         }
         false
     }
