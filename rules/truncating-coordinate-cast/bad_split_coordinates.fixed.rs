@@ -28,3 +28,20 @@ pub fn scroll_tap(offset_x: f32, speed: f32, steps: usize, out: &mut Vec<(i64, f
         x -= speed;
     }
 }
+
+pub fn bilinear_tap(x: usize, scale: f32) -> (i32, f32) {
+    // The usual `- 0.5` before a bilinear tap makes the first pixel negative.
+    let sx = (x as f32 + 0.5) * scale - 0.5;
+    let t = &(sx - sx.floor());
+    (sx.floor() as i32, *t) //~ truncating-coordinate-cast
+}
+
+pub fn scroll_from_zero(step: f32, out: &mut Vec<(i32, f32)>) {
+    // No fix: `0.0` leaves the float type to inference, where `floor` fails.
+    let mut x = 0.0;
+    for _ in 0..4 {
+        let i = x as i32; //~ truncating-coordinate-cast
+        x -= step;
+        out.push((i, x.fract()));
+    }
+}

@@ -48,3 +48,38 @@ pub fn offsets(dx: f32) -> i32 {
     let shift = dx * 2.0;
     shift as i32
 }
+
+pub fn wu_line_unsigned(plot: &mut impl FnMut(i32, i32, f32), x0: u32, y0: u32, x1: u32, y1: u32) {
+    // Between two unsigned rows the coordinate never goes below zero.
+    let gradient = (y1 as f32 - y0 as f32) / (x1 as f32 - x0 as f32);
+    let mut fy = y0 as f32;
+    for x in x0..=x1 {
+        plot(x as i32, fy as i32, 1.0 - fy.fract());
+        fy += gradient;
+    }
+}
+
+pub fn keyframe(now: f32, start: f32, fps: f32) -> (i32, f32) {
+    // A time, not a coordinate.
+    let t = (now - start) * fps;
+    (t as i32, t.fract())
+}
+
+pub fn lut_tap(u: f32, n: i32) -> (i32, f32) {
+    // `n - 1` is the last entry of a table, not a negative position.
+    let px = u.clamp(0.0, 1.0) * (n - 1) as f32;
+    (px as i32, px.fract())
+}
+
+pub fn squared(ax: f32, bx: f32) -> (i32, f32) {
+    let dx = (ax - bx) * (ax - bx);
+    (dx as i32, dx.fract())
+}
+
+pub fn guarded(pos_x: f32, origin_x: f32) -> Option<(i32, f32)> {
+    let px = pos_x - origin_x;
+    if px < 0.5 {
+        return None;
+    }
+    Some((px as i32, px.fract()))
+}

@@ -1,6 +1,6 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
-use crate::model::evidence::{is_tile_size_name, words, Analysis};
+use crate::model::evidence::{is_pixel_index_name, is_tile_size_name, words, Analysis};
 use crate::model::{BinOp, BindingId, ExprId, ExprKind, Origin};
 use crate::source::{Language, Span};
 use std::collections::BTreeMap;
@@ -71,8 +71,11 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
     if fracts.is_empty() || a.binding(b).ty.is_int() || sign_tested(a, b) {
         return None;
     }
-    let negative = split_can_be_negative(a, b)?;
     let name = a.binding(b).name.clone();
+    if !is_coordinate_name(&name) {
+        return None;
+    }
+    let negative = split_can_be_negative(a, b)?;
     let first = casts[0];
     let mut edits = Vec::new();
     for &c in casts {
@@ -85,12 +88,14 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
         }
     }
     for &fr in &fracts {
-        let operand = a.f.parent(fr).is_some_and(|p| {
-            matches!(
-                a.kind(p),
-                ExprKind::Binary(..) | ExprKind::Neg(_) | ExprKind::Cast(_) | ExprKind::Method(..)
-            )
-        });
+        // Bare only where the weight is a whole argument or initializer.
+        let operand = match a.f.parent(fr).map(|p| (p, a.kind(p))) {
+            Some((_, ExprKind::Call(_, args))) => !args.contains(&fr),
+            Some((_, ExprKind::Method(recv, _, _))) => *recv == fr,
+            Some((p, ExprKind::Paren(_))) => !a.text(p).starts_with('('),
+            Some((_, ExprKind::Other(_))) | None => false,
+            Some(_) => true,
+        };
         let weight = format!("{name} - {name}.floor()");
         edits.push(Edit {
             span: a.span(fr),
@@ -119,8 +124,19 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
             "`fract()` truncates too: it is the weight of that pixel",
         );
     }
+    let d = d.with_label(negative.span, negative.message);
+    // `let mut x = 0.0;`: rustc cannot call `floor` on a float whose type
+    // is still being inferred.
+    let inferred = !a.binding(b).annotated
+        && matches!(a.binding(b).origin, Origin::Let { init: Some(i) }
+            if matches!(a.kind(a.unparen(i)), ExprKind::Lit { .. })
+                && !a.text(i).ends_with("f32")
+                && !a.text(i).ends_with("f64"));
+    if inferred {
+        return Some(d);
+    }
     Some(
-        d.with_label(negative.span, negative.message)
+        d
             .with_note(format!(
                 "for `{name} = -0.8` the pixel is 0 with weight 1.8 and its neighbour 1 with weight -0.8; with `floor` it is pixel -1 with weight 0.8 and pixel 0 with 0.2"
             ))
@@ -132,7 +148,14 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
     )
 }
 
-/// `v.is_sign_negative()`, `v < 0.0`: the code has a branch for negative values.
+/// `x`, `py`, `fy`, `sx`, `world_x`, `pos`: a name that says coordinate.
+fn is_coordinate_name(name: &str) -> bool {
+    let short_axis = name.len() == 2 && name.ends_with(['x', 'y']);
+    short_axis || is_pixel_index_name(name) || is_world_name(name)
+}
+
+/// `v.is_sign_negative()`, `v < 0.5`: the code has a branch for small or
+/// negative values.
 fn sign_tested(a: &Analysis, b: BindingId) -> bool {
     a.f.uses(b).any(|u| {
         let Some(p) = a.f.parent(u) else {
@@ -147,7 +170,7 @@ fn sign_tested(a: &Analysis, b: BindingId) -> bool {
             }
             ExprKind::Binary(op, l, r) if op.is_comparison() => {
                 let other = if *l == u { *r } else { *l };
-                a.literal(other) == Some(0.0)
+                a.literal(other).is_some()
             }
             _ => false,
         }
@@ -162,13 +185,24 @@ fn split_can_be_negative(a: &Analysis, b: BindingId) -> Option<Label> {
     if binding.ty.is_unsigned_int() {
         return None;
     }
-    if let Origin::Let { init: Some(init) } = binding.origin {
-        if let Some(l) = can_be_negative(a, init, 0) {
-            return Some(l);
+    match binding.origin {
+        Origin::Let { init: Some(init) } => {
+            if let Some(l) = can_be_negative(a, init, 0) {
+                return Some(l);
+            }
+            // Seeded from an unsigned value (`y0 as f32`, `y0: u32`): a
+            // line between two such rows stays between them.
+            let seed = a.strip(init);
+            if a.f.exprs[seed].ty.is_unsigned_int() || a.index(seed).is_some() {
+                return None;
+            }
         }
-    }
-    if binding.origin == Origin::Param {
-        return can_be_negative(a, a.f.uses(b).next()?, 0);
+        Origin::Param => {
+            if let Some(l) = a.f.uses(b).next().and_then(|u| can_be_negative(a, u, 0)) {
+                return Some(l);
+            }
+        }
+        _ => {}
     }
     a.f.ids().find_map(|id| match a.kind(id) {
         ExprKind::Assign(op @ (BinOp::Add | BinOp::Sub), l, r)
@@ -310,7 +344,11 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
             if a.literal(*r).is_some_and(|v| v <= 0.0) {
                 return can_be_negative(a, *l, depth + 1);
             }
-            if a.extent(*l).is_some() || a.literal(*l).is_some() {
+            // `n - 1` of a count: a last index, not a position.
+            if a.literal(*r).is_some() && a.f.exprs[id].ty.is_int() {
+                return can_be_negative(a, *l, depth + 1);
+            }
+            if a.extent(a.split_minus_one(*l).0).is_some() || a.literal(*l).is_some() {
                 // `width - x`: a distance from an edge, usually non-negative
                 return None;
             }
@@ -319,6 +357,8 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
                 message: format!("`{}` is a difference, it can be negative", a.text(id)),
             })
         }
+        // A square is never negative.
+        ExprKind::Binary(BinOp::Mul, l, r) if a.key(*l) == a.key(*r) => None,
         ExprKind::Binary(BinOp::Add | BinOp::Mul | BinOp::Div, l, r) => {
             can_be_negative(a, *l, depth + 1).or_else(|| can_be_negative(a, *r, depth + 1))
         }
