@@ -192,8 +192,8 @@ fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -
         )),
     }
     // What the rule could fix in the original, it must not report after;
-    // findings without an applicable fix stay.
-    let unfixable = report
+    // findings without an applicable fix stay, with the same messages.
+    let mut unfixable: Vec<&str> = report
         .diagnostics
         .iter()
         .filter(|d| {
@@ -203,20 +203,20 @@ fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -
                     .as_ref()
                     .is_some_and(|f| halfpixel::fix::applicable(f, &opts))
         })
-        .count();
-    let still: Vec<usize> = outcome
+        .map(|d| d.message.as_str())
+        .collect();
+    let mut still: Vec<&str> = outcome
         .report
         .diagnostics
         .iter()
         .filter(|d| d.rule == case.rule)
-        .map(|d| {
-            let fixed_src = SourceFile::new(&case.path, case.language, outcome.fixed.clone());
-            fixed_src.line_col(d.primary.span.start).line
-        })
+        .map(|d| d.message.as_str())
         .collect();
-    if still.len() != unfixable {
+    unfixable.sort_unstable();
+    still.sort_unstable();
+    if still != unfixable {
         failures.push(format!(
-            "Fix: after fixing, {} still reports lines {still:?}, but only {unfixable} finding(s) had no fix",
+            "Fix: after fixing, {} reports {still:?}, but the findings without a fix were {unfixable:?}",
             case.rule
         ));
     }
