@@ -640,10 +640,17 @@ impl<'a> Analysis<'a> {
 
     /// Does the expression `id` read the binding `b` anywhere inside?
     pub fn mentions(&self, id: ExprId, b: BindingId) -> bool {
+        self.reads_any(id, |v, _| v == b)
+    }
+
+    /// Does the expression `id` read a binding for which `pred(binding, use)` holds?
+    fn reads_any(&self, id: ExprId, pred: impl Fn(BindingId, ExprId) -> bool) -> bool {
         let mut stack = vec![id];
         while let Some(e) = stack.pop() {
-            if self.kind(e) == &ExprKind::Var(b) {
-                return true;
+            if let ExprKind::Var(b) = self.kind(e) {
+                if pred(*b, e) {
+                    return true;
+                }
             }
             stack.extend(self.f.children(e));
         }
@@ -1222,16 +1229,7 @@ impl<'a> Analysis<'a> {
 
     /// Does `id` read a pixel index other than `index` (`y` in `(y + dy) * w + x`)?
     fn names_another_index(&self, id: ExprId, index: BindingId) -> bool {
-        let mut stack = vec![id];
-        while let Some(e) = stack.pop() {
-            if let ExprKind::Var(b) = self.kind(e) {
-                if *b != index && self.index(e).is_some() {
-                    return true;
-                }
-            }
-            stack.extend(self.f.children(e));
-        }
-        false
+        self.reads_any(id, |b, e| b != index && self.index(e).is_some())
     }
 
     /// Every subscript of the chain `grid[a][b]…` that `id` is a part of.
