@@ -45,3 +45,11 @@ pub fn scroll_from_zero(step: f32, out: &mut Vec<(i32, f32)>) {
         out.push((i, x.fract()));
     }
 }
+
+pub fn wu_ipart(plot: &mut impl FnMut(i32, i32, f32), x0: i32, y0: f32, gradient: f32, n: i32) {
+    let mut intery = y0 - 0.5;
+    for x in x0..x0 + n {
+        plot(x, intery.trunc() as i32, 1.0 - intery.fract()); //~ truncating-coordinate-cast
+        intery += gradient;
+    }
+}

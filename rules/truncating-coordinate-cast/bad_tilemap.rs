@@ -56,3 +56,8 @@ pub fn block_at(player_pos: Vec2, block_size: f32) -> IVec2 {
     let by = player_pos.y / block_size;
     IVec2::new(bx as i32, by as i32) //~ truncating-coordinate-cast
 }
+
+pub fn chunk_column(world_x: f32) -> i32 {
+    // `trunc()` spelled out truncates just the same.
+    (world_x / CHUNK_SIZE).trunc() as i32 //~ truncating-coordinate-cast
+}

@@ -27,10 +27,11 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             if clamped_at_zero(&a, id) {
                 continue;
             }
-            match tile_coordinate(&a, *inner) {
+            let value = through_trunc(&a, *inner);
+            match tile_coordinate(&a, value) {
                 Some(found) => out.push(diagnostic(&a, id, *inner, found)),
                 None => {
-                    if let ExprKind::Var(b) = a.kind(a.unparen(*inner)) {
+                    if let ExprKind::Var(b) = a.kind(a.unparen(value)) {
                         splits.entry(*b).or_default().push(id);
                     }
                 }
@@ -72,7 +73,7 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
         return None;
     }
     let name = a.binding(b).name.clone();
-    if !is_coordinate_name(&name) {
+    if !is_coordinate_name(&name) && !casts.iter().any(|&c| beside_pixel_index(a, c)) {
         return None;
     }
     let negative = split_can_be_negative(a, b)?;
@@ -80,11 +81,7 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
     let mut edits = Vec::new();
     for &c in casts {
         if let ExprKind::Cast(inner) = a.kind(c) {
-            let end = a.span(*inner).end;
-            edits.push(Edit {
-                span: Span::new(end, end),
-                replacement: ".floor()".into(),
-            });
+            edits.extend(floor_edits(a, *inner));
         }
     }
     for &fr in &fracts {
@@ -146,6 +143,71 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
                 edits,
             }),
     )
+}
+
+/// `v.trunc()` and WGSL `trunc(v)` truncate like the cast itself: `v`.
+fn through_trunc(a: &Analysis, operand: ExprId) -> ExprId {
+    match a.kind(a.unparen(operand)) {
+        ExprKind::Method(recv, name, args) if name == "trunc" && args.is_empty() => *recv,
+        ExprKind::Call(name, args) if name == "trunc" && args.len() == 1 => args[0],
+        _ => operand,
+    }
+}
+
+/// The edits that floor the cast operand: `v` → `v.floor()` (WGSL
+/// `floor(v)`), and `v.trunc()` → `v.floor()`.
+fn floor_edits(a: &Analysis, operand: ExprId) -> Vec<Edit> {
+    let value = through_trunc(a, operand);
+    let rust = a.language() == Language::Rust;
+    if value != operand {
+        let text = a.text(value);
+        return vec![Edit {
+            span: a.span(a.unparen(operand)),
+            replacement: if rust {
+                format!("{text}.floor()")
+            } else {
+                format!("floor({text})")
+            },
+        }];
+    }
+    let span = a.span(value);
+    if rust {
+        return vec![Edit {
+            span: Span::new(span.end, span.end),
+            replacement: ".floor()".into(),
+        }];
+    }
+    vec![
+        Edit {
+            span: Span::new(span.start, span.start),
+            replacement: "floor(".into(),
+        },
+        Edit {
+            span: Span::new(span.end, span.end),
+            replacement: ")".into(),
+        },
+    ]
+}
+
+/// `plot(x, fy as i32 + 1, …)`: the cast is an argument next to a pixel
+/// index or a loop counter.
+fn beside_pixel_index(a: &Analysis, cast: ExprId) -> bool {
+    let mut arg = a.through_conversions(cast);
+    while let Some(p) = a.f.parent(arg) {
+        match a.kind(p) {
+            ExprKind::Binary(BinOp::Add | BinOp::Sub, _, r) if a.literal(*r).is_some() => arg = p,
+            ExprKind::Call(_, args) | ExprKind::Method(_, _, args) if args.contains(&arg) => {
+                return args.iter().any(|&o| {
+                    o != arg
+                        && (a.index(o).is_some()
+                            || matches!(a.kind(a.unparen(o)), ExprKind::Var(b)
+                                if matches!(a.binding(*b).origin, Origin::RangeIndex { .. })))
+                });
+            }
+            _ => return false,
+        }
+    }
+    false
 }
 
 /// `x`, `py`, `fy`, `sx`, `world_x`, `pos`: a name that says coordinate.
@@ -496,23 +558,7 @@ fn diagnostic(a: &Analysis, id: ExprId, value: ExprId, found: Found) -> Diagnost
     let value_text = a.text(value);
     let tile_text = a.text(found.tile);
     let message = format!("coordinate `{value_text}` is truncated toward zero instead of floored");
-    let span = a.span(value);
-    let edits = match a.language() {
-        Language::Rust => vec![Edit {
-            span: Span::new(span.end, span.end),
-            replacement: ".floor()".into(),
-        }],
-        _ => vec![
-            Edit {
-                span: Span::new(span.start, span.start),
-                replacement: "floor(".into(),
-            },
-            Edit {
-                span: Span::new(span.end, span.end),
-                replacement: ")".into(),
-            },
-        ],
-    };
+    let edits = floor_edits(a, value);
     Diagnostic::new(RULE.id, RULE.level, message, a.span(id))
         .with_primary_label("`as` truncates toward zero: -0.5 becomes 0, not -1")
         .with_label(found.negative.span, found.negative.message)
