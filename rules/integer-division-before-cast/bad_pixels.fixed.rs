@@ -20,9 +20,9 @@ pub fn row_of_us(width: u32) -> Vec<f32> {
 pub fn shade(x: u32, y: u32, width: u32, height: u32) -> [f32; 2] {
     let col = x;
     let s = (col as f32 + 0.5) / width as f32; //~ integer-division-before-cast
-    [s, (y as f32 + 0.5) / height as f32] //~ integer-division-before-cast
+    [s, (y / height) as f32] //~ integer-division-before-cast
 }
 
 pub fn uv_of(pixel: UVec2, size: UVec2) -> Vec2 {
-    (pixel.as_vec2() + 0.5) / size.as_vec2() //~ integer-division-before-cast
+    (pixel / size).as_vec2() //~ integer-division-before-cast
 }

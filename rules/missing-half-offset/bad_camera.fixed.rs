@@ -22,7 +22,7 @@ impl Camera {
 }
 
 pub fn ndc_of(x: u32, y: u32, width: u32, height: u32) -> (f32, f32) {
-    let nx = (x as f32 + 0.5) / width as f32 * 2.0 - 1.0; //~ missing-half-offset
-    let ny = 2.0 * (y as f32 + 0.5) / height as f32 - 1.0; //~ missing-half-offset
+    let nx = x as f32 / width as f32 * 2.0 - 1.0; //~ missing-half-offset
+    let ny = 2.0 * y as f32 / height as f32 - 1.0; //~ missing-half-offset
     (nx, ny)
 }

@@ -44,3 +44,33 @@ pub fn blur_taps(uv: [f32; 2], width: u32) -> Vec<[f32; 2]> {
 pub fn viewport(ndc_x: f32, vp_x: f32, vp_w: f32) -> f32 {
     (ndc_x + 1.0) * 0.5 * vp_w + vp_x
 }
+
+pub fn region_uv(x: u32, y: u32, w: u32, h: u32, tex_width: u32, tex_height: u32) -> [f32; 4] {
+    // A sub-image's corners: `x` beside its far corner `x + w` is an edge.
+    [
+        x as f32 / tex_width as f32,
+        y as f32 / tex_height as f32,
+        (x + w) as f32 / tex_width as f32,
+        (y + h) as f32 / tex_height as f32,
+    ]
+}
+
+pub struct SpriteBatch {
+    pub width: i32,
+    pub height: i32,
+}
+
+pub struct Sprite {
+    pub w: i32,
+    pub h: i32,
+}
+
+impl SpriteBatch {
+    pub fn quad(&self, x: i32, y: i32, sprite: &Sprite) -> [f32; 4] {
+        let left = x as f32 / self.width as f32 * 2.0 - 1.0;
+        let right = (x + sprite.w) as f32 / self.width as f32 * 2.0 - 1.0;
+        let top = 1.0 - y as f32 / self.height as f32 * 2.0;
+        let bottom = 1.0 - (y + sprite.h) as f32 / self.height as f32 * 2.0;
+        [left, right, top, bottom]
+    }
+}

@@ -643,8 +643,42 @@ impl<'a> Analysis<'a> {
         self.reads_any(id, |v, _| v == b)
     }
 
+    /// Does the code test the sign of `b` or compare it with a literal
+    /// (`b < 0.0`, `b.x >= 0`, `b.is_sign_negative()`,
+    /// `(0.0..w).contains(&b)`)? Then it has a branch for negative values.
+    pub fn sign_tested(&self, b: BindingId) -> bool {
+        self.f.uses(b).any(|u| {
+            let mut at = u;
+            while let Some(p) = self.f.parent(at) {
+                match self.kind(p) {
+                    ExprKind::Field(..) | ExprKind::Paren(_) | ExprKind::Cast(_) => at = p,
+                    _ => break,
+                }
+            }
+            let Some(p) = self.f.parent(at) else {
+                return false;
+            };
+            match self.kind(p) {
+                ExprKind::Method(recv, name, _) if *recv == at => {
+                    matches!(
+                        name.as_str(),
+                        "is_sign_negative" | "is_sign_positive" | "signum"
+                    )
+                }
+                ExprKind::Method(recv, name, args) if name == "contains" && args.contains(&at) => {
+                    matches!(self.kind(self.unparen(*recv)), ExprKind::Range { .. })
+                }
+                ExprKind::Binary(op, l, r) if op.is_comparison() => {
+                    let other = if *l == at { *r } else { *l };
+                    self.literal(other).is_some()
+                }
+                _ => false,
+            }
+        })
+    }
+
     /// Does the expression `id` read a binding for which `pred(binding, use)` holds?
-    fn reads_any(&self, id: ExprId, pred: impl Fn(BindingId, ExprId) -> bool) -> bool {
+    pub fn reads_any(&self, id: ExprId, pred: impl Fn(BindingId, ExprId) -> bool) -> bool {
         let mut stack = vec![id];
         while let Some(e) = stack.pop() {
             if let ExprKind::Var(b) = self.kind(e) {
@@ -1112,9 +1146,9 @@ impl<'a> Analysis<'a> {
             && !matches!(words(text).last().map(|s| s.as_str()), Some("i" | "j"))
     }
 
-    /// Every `(b, extent)` such that the function normalizes `b + 1` by
-    /// `extent`: with it, `b / extent` and `(b + 1) / extent` map the two
-    /// edges of a cell, not its center. Computed once per function.
+    /// Every `(b, extent)` such that the function normalizes `b + 1` (or a
+    /// rect's far corner `b + w`) by `extent`: with it, `b / extent` and
+    /// `(b + 1) / extent` map the two edges of a cell, not its center. Computed once per function.
     pub fn edge_pairs(&self) -> std::collections::HashSet<(BindingId, String)> {
         let mut out = std::collections::HashSet::new();
         for id in self.f.ids() {
@@ -1124,7 +1158,9 @@ impl<'a> Analysis<'a> {
             let ExprKind::Var(b) = self.kind(self.strip(*l)) else {
                 continue;
             };
-            if !self.is_literal(*r, 1.0) {
+            // `x + 1`, or a rect's far corner `x + sprite.w`.
+            if !self.is_literal(*r, 1.0) && (self.literal(*r).is_some() || self.index(*r).is_some())
+            {
                 continue;
             }
             let root = self.product_root(self.through_conversions(id));
@@ -1248,6 +1284,13 @@ impl<'a> Analysis<'a> {
             ExprKind::Index(_, i) => Some(*i),
             _ => None,
         })
+    }
+
+    /// Is the only evidence for this index that it is an integer parameter
+    /// named like a coordinate? Nothing bounds it by the extent then.
+    pub fn is_parameter_index(&self, index: &Index) -> bool {
+        self.index_binding(index.expr)
+            .is_some_and(|b| self.binding(b).origin == Origin::Param)
     }
 
     /// The binding an index expression reads, looking through conversions.

@@ -121,16 +121,27 @@ fn diagnostic(
         format!(
             "for every pixel but the last, `{num_text} / {den_text}` is 0; the mapping collapses to a single value"
         )
+    } else if a.is_parameter_index(index) {
+        format!(
+            "if `{num_text}` is a pixel of an image `{den_text}` wide, it is less than `{den_text}`, so `{num_text} / {den_text}` is 0"
+        )
     } else {
         format!(
             "for every pixel `{num_text}` is less than `{den_text}`, so `{num_text} / {den_text}` is 0"
         )
     };
     d = d.with_note(note);
+    // A parameter is not bounded by the extent here: its quotient may be
+    // meant (a room or screen index), so the fix is not certain.
+    let applicability = if a.is_parameter_index(index) {
+        Applicability::Unsafe
+    } else {
+        Applicability::Safe
+    };
     if let Some(edits) = fix_edits(a, cast, inner, div, num, den) {
         d = d.with_fix(Fix {
             message: "convert both operands before dividing".into(),
-            applicability: Applicability::Safe,
+            applicability,
             edits,
         });
     }

@@ -54,7 +54,9 @@ fn diagnostic(a: &Analysis, m: &Mapping) -> Diagnostic {
             "half-pixel resampling maps output centers to input centers: `(x + 0.5) * in / out - 0.5`".to_string(),
         );
     }
-    let applicability = if resample {
+    // A bare parameter may be a rect corner mapped beside its far corner in
+    // a caller: the fix is not certain.
+    let applicability = if resample || a.is_parameter_index(&m.index) {
         Applicability::Unsafe
     } else {
         Applicability::Safe

@@ -1,7 +1,7 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Level};
 use crate::model::evidence::{words, Analysis};
-use crate::model::{BinOp, ExprId, ExprKind, Ty};
+use crate::model::{BinOp, ExprId, ExprKind, Origin, Ty};
 use crate::source::{Language, Span};
 
 pub const RULE: Rule = Rule {
@@ -41,7 +41,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             let Some(neg) = negative_evidence(&a, dividend, modulus, float, assign) else {
                 continue;
             };
-            if guarded_against_negative(&a, dividend) {
+            if guarded_against_negative(&a, dividend) || result_sign_tested(&a, id) {
                 continue;
             }
             out.push(diagnostic(
@@ -276,6 +276,15 @@ fn guarded_against_negative(a: &Analysis, dividend: ExprId) -> bool {
                 || (a.is_literal(*l, 0.0) && keys.contains(&a.key(*r)))
         }
         _ => false,
+    })
+}
+
+/// `let mut r = x % w; if r < 0 { r += w; }`: the negative remainder is
+/// corrected by hand.
+fn result_sign_tested(a: &Analysis, rem: ExprId) -> bool {
+    let up = a.through_conversions(rem);
+    a.f.bindings.iter().enumerate().any(|(b, binding)| {
+        matches!(binding.origin, Origin::Let { init: Some(init) } if init == up) && a.sign_tested(b)
     })
 }
 

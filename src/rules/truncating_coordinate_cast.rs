@@ -69,7 +69,7 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
                 }
             })
             .collect();
-    if fracts.is_empty() || a.binding(b).ty.is_int() || sign_tested(a, b) {
+    if fracts.is_empty() || a.binding(b).ty.is_int() || a.sign_tested(b) {
         return None;
     }
     let name = a.binding(b).name.clone();
@@ -189,6 +189,22 @@ fn floor_edits(a: &Analysis, operand: ExprId) -> Vec<Edit> {
     ]
 }
 
+/// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
+/// box, not a position (a line's `end - start` is a signed delta).
+fn is_span(hi: &str, lo: &str) -> bool {
+    const PAIRS: [(&str, &str); 5] = [
+        ("max", "min"),
+        ("right", "left"),
+        ("bottom", "top"),
+        ("hi", "lo"),
+        ("far", "near"),
+    ];
+    let (hw, lw) = (words(hi), words(lo));
+    PAIRS
+        .iter()
+        .any(|(h, l)| hw.iter().any(|w| w == h) && lw.iter().any(|w| w == l))
+}
+
 /// `plot(x, fy as i32 + 1, …)`: the cast is an argument next to a pixel
 /// index or a loop counter.
 fn beside_pixel_index(a: &Analysis, cast: ExprId) -> bool {
@@ -214,29 +230,6 @@ fn beside_pixel_index(a: &Analysis, cast: ExprId) -> bool {
 fn is_coordinate_name(name: &str) -> bool {
     let short_axis = name.len() == 2 && name.ends_with(['x', 'y']);
     short_axis || is_pixel_index_name(name) || is_world_name(name)
-}
-
-/// `v.is_sign_negative()`, `v < 0.5`: the code has a branch for small or
-/// negative values.
-fn sign_tested(a: &Analysis, b: BindingId) -> bool {
-    a.f.uses(b).any(|u| {
-        let Some(p) = a.f.parent(u) else {
-            return false;
-        };
-        match a.kind(p) {
-            ExprKind::Method(_, name, _) => {
-                matches!(
-                    name.as_str(),
-                    "is_sign_negative" | "is_sign_positive" | "signum"
-                )
-            }
-            ExprKind::Binary(op, l, r) if op.is_comparison() => {
-                let other = if *l == u { *r } else { *l };
-                a.literal(other).is_some()
-            }
-            _ => false,
-        }
-    })
 }
 
 /// Evidence that a split coordinate can be negative: its initial value can,
@@ -328,6 +321,10 @@ fn tile_coordinate(a: &Analysis, value: ExprId) -> Option<Found> {
     if !floatish(a, *num) && !floatish(a, *tile) {
         return None;
     }
+    // `if rel < 0.0 { return None; }`: the code handles negative positions.
+    if a.reads_any(*num, |b, _| a.sign_tested(b)) {
+        return None;
+    }
     let negative = can_be_negative(a, *num, 0)?;
     Some(Found {
         tile: *tile,
@@ -410,7 +407,10 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
             if a.literal(*r).is_some() && a.f.exprs[id].ty.is_int() {
                 return can_be_negative(a, *l, depth + 1);
             }
-            if a.extent(a.split_minus_one(*l).0).is_some() || a.literal(*l).is_some() {
+            if a.extent(a.split_minus_one(*l).0).is_some()
+                || a.literal(*l).is_some()
+                || is_span(a.text(*l), a.text(*r))
+            {
                 // `width - x`: a distance from an edge, usually non-negative
                 return None;
             }
