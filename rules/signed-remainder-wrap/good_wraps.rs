@@ -60,3 +60,21 @@ pub fn wrap_after_guard(mut tx: i32, src_width: u32) -> i32 {
     tx %= src_width as i32;
     tx
 }
+
+pub fn wrap_by_hand(x: i32, dx: i32, width: i32) -> i32 {
+    // The negative remainder is corrected on the next line.
+    let mut nx = (x + dx) % width;
+    if nx < 0 {
+        nx += width;
+    }
+    nx
+}
+
+pub fn wrap_expression(x: i32, w: i32) -> i32 {
+    let r = x % w;
+    if r < 0 {
+        r + w
+    } else {
+        r
+    }
+}

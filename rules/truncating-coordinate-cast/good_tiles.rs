@@ -55,3 +55,19 @@ pub fn positive_tile(pos_x: f32, tile_size: f32) -> i32 {
 pub fn scaled(pos_x: f32, zoom: f32) -> i32 {
     (pos_x / zoom) as i32
 }
+
+pub fn cell_at(world_x: f32, origin_x: f32, cell_size: f32) -> Option<i32> {
+    // Negative positions return early: truncation equals floor after it.
+    let rel = world_x - origin_x;
+    if rel < 0.0 {
+        return None;
+    }
+    Some((rel / cell_size) as i32)
+}
+
+pub fn tiles_spanned(bounds: &Aabb, tile_size: f32) -> (i32, i32) {
+    // A box's size in tiles, not a position.
+    let cols = ((bounds.max.x - bounds.min.x) / tile_size) as i32;
+    let rows = ((bounds.max.y - bounds.min.y) / tile_size) as i32;
+    (cols, rows)
+}
