@@ -39,3 +39,10 @@ pub fn vignette(img: &RgbImage, width: u32, height: u32) -> Vec<f32> {
     }
     out
 }
+
+pub fn ramp_with_float_width(width: u32, out: &mut Vec<f32>) {
+    let fw = width as f32;
+    for x in 0..width {
+        out.push((x as f32 + 0.5) / fw); //~ missing-half-offset
+    }
+}

@@ -436,9 +436,14 @@ impl<'a> Analysis<'a> {
                 if let Some(axis) = extent_name_axis(&binding.name) {
                     return make(axis);
                 }
+                // `let fw = width as f32;`: the same extent as `width`.
                 let init = self.let_init(*b)?;
                 let inner = self.extent_at(init, depth + 1)?;
-                make(inner.axis)
+                Some(Extent {
+                    expr: stripped,
+                    axis: inner.axis,
+                    key: inner.key,
+                })
             }
             ExprKind::Name(n) => make(extent_name_axis(last_segment(n))?),
             ExprKind::Field(base, member) => {
