@@ -33,3 +33,15 @@ pub fn waveform(img: &mut image::GrayImage, samples: &[f32]) {
         img.put_pixel(x, y, image::Luma([255]));
     }
 }
+
+pub fn waveform_polyline(samples: &[f32], width: usize, mid: f32, amp: f32) -> Vec<[f32; 2]> {
+    // A graph drawn as a polyline: each point is `[x, f(t)]`.
+    let n = samples.len();
+    let mut pts = Vec::with_capacity(width);
+    for x in 0..width {
+        let t = x as f32 / (width - 1) as f32;
+        let s = samples[(t * (n - 1) as f32).round() as usize];
+        pts.push([x as f32, mid - s * amp]);
+    }
+    pts
+}

@@ -773,6 +773,11 @@ fn is_splat(name: &str) -> bool {
     name.ends_with("splat")
 }
 
+/// A two-component point: a pair or a vector constructor of two.
+fn is_point(name: &str, args: &[ExprId]) -> bool {
+    args.len() == 2 && (name == "(tuple)" || is_vector_constructor(name))
+}
+
 /// A function or method that rounds, clamps or converts a value rather than
 /// evaluating a function of it (`floor`, `min`, `as_uvec2`, `try_into`).
 pub fn is_conversion_fn(name: &str) -> bool {
@@ -1214,6 +1219,26 @@ impl<'a> Analysis<'a> {
                 match self.kind(p) {
                     ExprKind::Paren(_) | ExprKind::Cast(_) | ExprKind::Neg(_) => {}
                     ExprKind::Binary(op, ..) if !op.is_comparison() && *op != BinOp::Other => {}
+                    // A point of the graph: `[x as f32, f(t)]`, `Vec2::new(x, f(t))`.
+                    ExprKind::Call(name, args) if is_point(name, args) => {
+                        let other = if args[0] == id { args[1] } else { args[0] };
+                        if evaluated
+                            && self.mentions(other, index)
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                    }
+                    ExprKind::Other(elems) if elems.len() == 2 && self.text(p).starts_with('[') => {
+                        let other = if elems[0] == id { elems[1] } else { elems[0] };
+                        if evaluated
+                            && self.mentions(other, index)
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                        break;
+                    }
                     ExprKind::Call(name, _) => {
                         evaluated |= !is_vector_constructor(name) && !is_conversion_fn(name)
                     }
@@ -1249,7 +1274,12 @@ impl<'a> Analysis<'a> {
                         {
                             return true;
                         }
-                        break;
+                        // `samples[(t * n) as usize]`: a data series read at
+                        // `t` is a function of it.
+                        if self.mentions(id, index) {
+                            break;
+                        }
+                        evaluated = true;
                     }
                     _ => break,
                 }
