@@ -446,7 +446,7 @@ fn real_rule_findings_and_select() {
     assert_eq!(code(&o), 1, "{}", all_output(&o));
 }
 
-const MAPPING: &str = "pub fn u(x: u32, width: u32) -> f32 {\n    x as f32 / width as f32\n}\n";
+const MAPPING: &str = "pub fn u(width: u32) -> Vec<f32> {\n    (0..width).map(|x| x as f32 / width as f32).collect()\n}\n";
 
 #[test]
 fn a_file_reached_by_two_paths_is_linted_and_fixed_once() {

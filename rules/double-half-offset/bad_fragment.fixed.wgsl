@@ -48,3 +48,10 @@ fn fs_let(in: VertexOutput) -> @location(0) vec4<f32> {
     let uv = frag.xy / params.resolution; //~ double-half-offset
     return textureSample(src, samp, uv);
 }
+
+@fragment
+fn aliased(@builtin(position) pos: vec4f) -> @location(0) vec4f {
+    // `vec2f` is `vec2<f32>`.
+    let uv = pos.xy / vec2f(textureDimensions(src)); //~ double-half-offset
+    return textureSampleLevel(src, samp, uv, 0.0);
+}

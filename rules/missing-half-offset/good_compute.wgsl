@@ -55,3 +55,16 @@ fn linspace(@builtin(global_invocation_id) gid: vec3<u32>) {
     let t = f32(gid.x) / f32(n - 1u);
     textureStore(output, vec2<i32>(i32(gid.x), 0), vec4<f32>(t));
 }
+
+@group(0) @binding(5) var<storage, read_write> lattice: array<vec2<f32>>;
+
+@compute @workgroup_size(8, 8)
+fn corner_lattice(@builtin(global_invocation_id) gid: vec3<u32>) {
+    // (w + 1) x (h + 1) points on the pixel corners: a row stride of `dims.x + 1u`.
+    let dims = textureDimensions(input);
+    if (gid.x > dims.x || gid.y > dims.y) {
+        return;
+    }
+    let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);
+    lattice[gid.y * (dims.x + 1u) + gid.x] = uv;
+}

@@ -63,3 +63,18 @@ pub fn clip_rect(clip_x: f32, clip_y: f32, clip_w: f32, clip_h: f32) -> [i32; 4]
         (clip_y + clip_h).round() as i32,
     ]
 }
+
+pub struct Terrain {
+    pub size: usize,
+    pub heights: Vec<f32>,
+}
+
+impl Terrain {
+    /// Vertices sit at `0..=size` (`size + 1` a row): the nearest vertex is
+    /// the rounded position.
+    pub fn nearest_vertex(&self, u: f32, v: f32) -> f32 {
+        let i = (u.clamp(0.0, 1.0) * self.size as f32).round() as usize;
+        let j = (v.clamp(0.0, 1.0) * self.size as f32).round() as usize;
+        self.heights[j * (self.size + 1) + i]
+    }
+}

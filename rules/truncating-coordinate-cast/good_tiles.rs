@@ -71,3 +71,9 @@ pub fn tiles_spanned(bounds: &Aabb, tile_size: f32) -> (i32, i32) {
     let rows = ((bounds.max.y - bounds.min.y) / tile_size) as i32;
     (cols, rows)
 }
+
+pub fn tile_in_bounds(world_x: f32, min_x: f32, max_x: f32, tile_size: f32) -> i32 {
+    // Clamped to `min_x` first: the difference is never negative.
+    let world_x = world_x.clamp(min_x, max_x);
+    ((world_x - min_x) / tile_size) as i32
+}

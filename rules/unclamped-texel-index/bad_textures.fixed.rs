@@ -75,3 +75,11 @@ pub fn scanline_texture(dst: &mut [u32], width: usize, tex: &[u32], tex_w: usize
         dst[x] = tex[tx.min(tex_w - 1)];
     }
 }
+
+pub fn guarded_badly(tex: &[u32], width: usize, u: f32) -> Option<u32> {
+    // `u > 1.0` lets 1.0 through to the lookup.
+    if u < 0.0 || u > 1.0 {
+        return None;
+    }
+    Some(tex[((u * width as f32) as usize).min(width - 1)]) //~ unclamped-texel-index
+}

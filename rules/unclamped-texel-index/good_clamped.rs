@@ -66,3 +66,25 @@ pub fn sample_shrunk(texels: &[u32], width: usize, u: f32) -> u32 {
     let u = u.clamp(0.0, 0.9999);
     texels[(u * width as f32) as usize]
 }
+
+pub struct Heightmap {
+    pub size: usize,
+    pub heights: Vec<f32>,
+}
+
+impl Heightmap {
+    /// `size + 1` vertices a row: `i == size` is the last vertex.
+    pub fn vertex_height(&self, u: f32, v: f32) -> f32 {
+        let i = (u.clamp(0.0, 1.0) * self.size as f32) as usize;
+        let j = (v.clamp(0.0, 1.0) * self.size as f32) as usize;
+        self.heights[j * (self.size + 1) + i]
+    }
+}
+
+pub fn guarded_lookup(tex: &[u32], width: usize, u: f32) -> Option<u32> {
+    // `u < 1.0` here, so `u * width < width`.
+    if !(0.0..1.0).contains(&u) {
+        return None;
+    }
+    Some(tex[(u * width as f32) as usize])
+}

@@ -648,11 +648,33 @@ impl<'a> Analysis<'a> {
         self.reads_any(id, |v, _| v == b)
     }
 
-    /// Does the code test the sign of `b` or compare it with a literal
-    /// (`b < 0.0`, `b.x >= 0`, `b.is_sign_negative()`,
+    /// Does the code test the sign of `b` or compare it with a literal near
+    /// zero (`b < 0.0`, `b.x >= 0`, `b.is_sign_negative()`,
     /// `(0.0..w).contains(&b)`)? Then it has a branch for negative values.
     pub fn sign_tested(&self, b: BindingId) -> bool {
-        self.f.uses(b).any(|u| {
+        self.tests_of(b).any(|(at, p)| match self.kind(p) {
+            ExprKind::Method(recv, name, _) if *recv == at => {
+                matches!(
+                    name.as_str(),
+                    "is_sign_negative" | "is_sign_positive" | "signum"
+                )
+            }
+            ExprKind::Method(recv, name, args) if name == "contains" && args.contains(&at) => {
+                matches!(self.kind(self.unparen(*recv)), ExprKind::Range { .. })
+            }
+            // A bound near zero: `x < 0.0`, `px < 0.5`, `x >= 1.0`.
+            ExprKind::Binary(op, l, r) if op.is_comparison() => {
+                let other = if *l == at { *r } else { *l };
+                self.literal(other).is_some_and(|v| v.abs() <= 1.0)
+            }
+            _ => false,
+        })
+    }
+
+    /// Every use of `b` (through fields, parentheses and conversions) with
+    /// the expression it is an operand of: `(b.x, b.x < 0.0)`.
+    pub fn tests_of(&self, b: BindingId) -> impl Iterator<Item = (ExprId, ExprId)> + '_ {
+        self.f.uses(b).filter_map(|u| {
             let mut at = u;
             while let Some(p) = self.f.parent(at) {
                 match self.kind(p) {
@@ -660,25 +682,7 @@ impl<'a> Analysis<'a> {
                     _ => break,
                 }
             }
-            let Some(p) = self.f.parent(at) else {
-                return false;
-            };
-            match self.kind(p) {
-                ExprKind::Method(recv, name, _) if *recv == at => {
-                    matches!(
-                        name.as_str(),
-                        "is_sign_negative" | "is_sign_positive" | "signum"
-                    )
-                }
-                ExprKind::Method(recv, name, args) if name == "contains" && args.contains(&at) => {
-                    matches!(self.kind(self.unparen(*recv)), ExprKind::Range { .. })
-                }
-                ExprKind::Binary(op, l, r) if op.is_comparison() => {
-                    let other = if *l == at { *r } else { *l };
-                    self.literal(other).is_some()
-                }
-                _ => false,
-            }
+            Some((at, self.f.parent(at)?))
         })
     }
 
@@ -1318,6 +1322,25 @@ impl<'a> Analysis<'a> {
         .filter_map(move |e| match self.kind(e) {
             ExprKind::Index(_, i) => Some(*i),
             _ => None,
+        })
+    }
+
+    /// Does the function use `extent + 1` as a row stride
+    /// (`heights[j * (size + 1) + i]`)? Then its grid has `extent + 1`
+    /// points a row: vertices or pixel corners, which `0` and `extent` both
+    /// address.
+    pub fn strides_past_extent(&self, extent: &Extent) -> bool {
+        self.f.ids().any(|id| match self.kind(id) {
+            ExprKind::Binary(BinOp::Mul, l, r) => [*l, *r].iter().any(|&factor| {
+                matches!(self.kind(self.strip(factor)), ExprKind::Binary(BinOp::Add, e, one)
+                if self.is_literal(*one, 1.0) && {
+                    // `dims.x + 1u` strides a grid of `dims`.
+                    let k = self.key(*e);
+                    k == extent.key
+                        || k.strip_prefix(extent.key.as_str()).is_some_and(|c| c.starts_with('.'))
+                })
+            }),
+            _ => false,
         })
     }
 

@@ -21,6 +21,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             if m.minus_one.is_some()
                 || a.is_edge_pair(&m, edges.get_or_init(|| a.edge_pairs()))
                 || a.unknown_additive_term(root).is_some()
+                || a.strides_past_extent(&m.extent)
             {
                 continue;
             }

@@ -163,6 +163,11 @@ fn pixel_coordinate(a: &Analysis, coord: ExprId) -> Option<Vec<Label>> {
     if unknown > 0 {
         return None;
     }
+    // Vertices at `0..=extent` (a row stride of `extent + 1`): the nearest
+    // vertex is the rounded position.
+    if num_extents.iter().any(|(_, e)| a.strides_past_extent(e)) {
+        return None;
+    }
     // `u * width`: a texture coordinate scaled to pixels.
     if let (Some((n, NormCoord::Normalized(label))), [(e, _)], [], None) = (
         &norm,

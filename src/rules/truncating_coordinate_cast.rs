@@ -189,6 +189,18 @@ fn floor_edits(a: &Analysis, operand: ExprId) -> Vec<Edit> {
     ]
 }
 
+/// `x - lo` where `x` was clamped to at least `lo` (`let x =
+/// x.clamp(lo, hi);`, `.max(lo)`): never negative.
+fn floored_at(a: &Analysis, x: ExprId, lo: ExprId) -> bool {
+    match a.kind(a.resolve(x)) {
+        ExprKind::Method(_, name, args) => match (name.as_str(), args.as_slice()) {
+            ("clamp", [min, _]) | ("max", [min]) => a.key(*min) == a.key(lo),
+            _ => false,
+        },
+        _ => false,
+    }
+}
+
 /// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
 /// box, not a position (a line's `end - start` is a signed delta).
 fn is_span(hi: &str, lo: &str) -> bool {
@@ -410,6 +422,8 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
             if a.extent(a.split_minus_one(*l).0).is_some()
                 || a.literal(*l).is_some()
                 || is_span(a.text(*l), a.text(*r))
+                || floored_at(a, *l, *r)
+                || (a.frag_position(*l).is_some() && a.text(*r).contains("viewport"))
             {
                 // `width - x`: a distance from an edge, usually non-negative
                 return None;

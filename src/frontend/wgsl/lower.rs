@@ -626,7 +626,7 @@ impl<'a> Lowerer<'a> {
             .map(char::from)
             .collect();
         if !ident.is_empty() && !ident.as_bytes()[0].is_ascii_digit() {
-            return ident;
+            return without_alias_suffix(ident);
         }
         let t = &self.module.types[ty];
         if let Some(n) = &t.name {
@@ -1118,7 +1118,7 @@ impl<'a> Lowerer<'a> {
                     .map(char::from)
                     .collect();
                 let name = if name.starts_with("vec") {
-                    name
+                    without_alias_suffix(name)
                 } else {
                     format!("vec{}", size as u8)
                 };
@@ -1323,5 +1323,20 @@ impl<'a> Lowerer<'a> {
         });
         self.members.insert((arg, index), b);
         Some(b)
+    }
+}
+
+/// WGSL's predeclared aliases name the same constructors: `vec2f(…)` is
+/// `vec2<f32>(…)`, so both lower to `vec2`.
+fn without_alias_suffix(name: String) -> String {
+    let b = name.as_bytes();
+    let alias = b.len() == 5
+        && name.starts_with("vec")
+        && matches!(b[3], b'2'..=b'4')
+        && matches!(b[4], b'f' | b'i' | b'u' | b'h');
+    if alias {
+        name[..4].to_string()
+    } else {
+        name
     }
 }
