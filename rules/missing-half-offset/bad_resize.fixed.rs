@@ -28,3 +28,15 @@ pub fn resize_bilinear(src: &[f32], src_w: usize, dst_w: usize) -> Vec<f32> {
     }
     out
 }
+
+pub fn resize_nearest(img: &image::RgbImage, nwidth: u32, nheight: u32) -> image::RgbImage {
+    // image's own parameter names for the target size.
+    let (width, height) = img.dimensions();
+    let ratio_x = width as f32 / nwidth as f32;
+    let ratio_y = height as f32 / nheight as f32;
+    image::RgbImage::from_fn(nwidth, nheight, |outx, outy| {
+        let sx = ((outx as f32 + 0.5) * ratio_x) as u32; //~ missing-half-offset
+        let sy = ((outy as f32 + 0.5) * ratio_y) as u32; //~ missing-half-offset
+        *img.get_pixel(sx.min(width - 1), sy.min(height - 1))
+    })
+}

@@ -371,6 +371,7 @@ impl Lowerer {
                     Origin::RangeIndex { .. }
                         | Origin::Enumerate { .. }
                         | Origin::PixelCoord { .. }
+                        | Origin::FromFn { .. }
                 );
                 let ty = match ty {
                     Some(t) if t.is_known() => t,
@@ -606,7 +607,18 @@ impl Lowerer {
                     ids.extend(self.exprs(c.args.iter()));
                     return self.push(ExprKind::Other(ids), span, Ty::UNKNOWN);
                 }
-                let args = self.exprs(c.args.iter());
+                let args = match (
+                    last_segment_of(&name),
+                    c.args.iter().collect::<Vec<_>>().as_slice(),
+                ) {
+                    // `ImageBuffer::from_fn(w, h, |x, y| …)`: pixel coordinates.
+                    ("from_fn", [w, h, syn::Expr::Closure(f)]) => {
+                        let extents = [self.expr(w), self.expr(h)];
+                        let closure = self.from_fn_closure(f, extents);
+                        vec![extents[0], extents[1], closure]
+                    }
+                    _ => self.exprs(c.args.iter()),
+                };
                 let ty = call_type(&name);
                 if let Some(target) = conversion_target(&name) {
                     if args.len() == 1 {
@@ -968,6 +980,29 @@ impl Lowerer {
         })
     }
 
+    /// The closure of `from_fn(w, h, |x, y| …)`: `x` runs over `0..w`, `y`
+    /// over `0..h`.
+    fn from_fn_closure(&mut self, c: &syn::ExprClosure, extents: [ExprId; 2]) -> ExprId {
+        self.with_scope(|this| {
+            let first = this.b.function.bindings.len();
+            for (i, input) in c.inputs.iter().enumerate() {
+                let origin = match i {
+                    0 | 1 => Origin::FromFn {
+                        extent: extents[i],
+                        axis: i as u8,
+                    },
+                    _ => Origin::Param,
+                };
+                this.bind_pat(input, None, false, &|_| origin.clone());
+            }
+            let params = (first..this.b.function.bindings.len()).collect();
+            let body = this.expr(&c.body);
+            let start = c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span);
+            let span = this.join(this.tok(start), this.at(body));
+            this.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
+        })
+    }
+
     /// The origin of the bindings of a pattern iterating over `iter`, by
     /// position in a tuple pattern.
     fn iteration_origins(&self, iter: ExprId) -> Box<dyn Fn(usize) -> Origin> {
@@ -1212,4 +1247,8 @@ fn method_type(
         },
         _ => Ty::UNKNOWN,
     }
+}
+
+fn last_segment_of(name: &str) -> &str {
+    name.rsplit("::").next().unwrap_or(name)
 }

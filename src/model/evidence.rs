@@ -326,6 +326,25 @@ impl<'a> Analysis<'a> {
                     width: 1,
                 })
             }
+            Origin::FromFn { extent, axis } => {
+                if binding.mutated {
+                    return None;
+                }
+                Some(Index {
+                    expr: use_site,
+                    axis: if *axis == 0 { Axis::X } else { Axis::Y },
+                    extent: Some(*extent),
+                    evidence: Label {
+                        span: binding.span,
+                        message: format!(
+                            "`{name}` is a pixel {} coordinate over `0..{}` from `from_fn`",
+                            if *axis == 0 { "x" } else { "y" },
+                            self.text(*extent)
+                        ),
+                    },
+                    width: 1,
+                })
+            }
             Origin::Builtin(Builtin::InvocationId) => Some(Index {
                 expr: use_site,
                 axis: Axis::Any,
@@ -865,8 +884,9 @@ pub fn words(name: &str) -> Vec<String> {
 /// Words that say "this is a pixel extent", and the axis they name.
 fn extent_word_axis(word: &str) -> Option<Axis> {
     match word {
-        "width" | "w" | "nx" | "xres" => Some(Axis::X),
-        "height" | "h" | "ny" | "yres" => Some(Axis::Y),
+        // `nwidth`/`nheight`: image's `resize(image, nwidth, nheight, …)`.
+        "width" | "w" | "nx" | "xres" | "nwidth" => Some(Axis::X),
+        "height" | "h" | "ny" | "yres" | "nheight" => Some(Axis::Y),
         "size" | "dims" | "dimensions" | "dim" | "resolution" | "res" | "extent" => Some(Axis::Any),
         _ => None,
     }
@@ -975,7 +995,11 @@ const NOT_GRID: &[&str] = &[
 /// The axis of a name that says it is a pixel extent: `width`, `w`,
 /// `image_width`, `screen_size`, `dims`, `nx`; `None` otherwise.
 pub fn extent_name_axis(name: &str) -> Option<Axis> {
-    let ws = words(name);
+    let mut ws = words(name);
+    // `width_out`, `height_src`: the grid named after the extent.
+    if ws.len() > 1 && matches!(ws[ws.len() - 1].as_str(), "out" | "in" | "src" | "dst") {
+        ws.pop();
+    }
     let last = ws.last()?;
     let axis = extent_word_axis(last)?;
     if ws[..ws.len() - 1]

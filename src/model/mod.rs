@@ -160,6 +160,9 @@ pub enum Origin {
     Enumerate { iterable: ExprId },
     /// A coordinate from image's `enumerate_pixels()` on `image`; axis 0 = x.
     PixelCoord { image: ExprId, axis: u8 },
+    /// A coordinate image's `ImageBuffer::from_fn(width, height, |x, y| …)`
+    /// passes its closure: it runs over `0..extent`; axis 0 = x.
+    FromFn { extent: ExprId, axis: u8 },
     /// A shader builtin input.
     Builtin(Builtin),
     /// A pattern binding whose value the front end does not follow.

@@ -84,7 +84,7 @@ fn plain_axis_index(a: &Analysis, index: &Index) -> bool {
     let binding = a.binding(b);
     if matches!(
         binding.origin,
-        Origin::Builtin(_) | Origin::PixelCoord { .. }
+        Origin::Builtin(_) | Origin::PixelCoord { .. } | Origin::FromFn { .. }
     ) {
         return true;
     }
