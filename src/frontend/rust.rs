@@ -614,7 +614,7 @@ impl Lowerer {
                     // `ImageBuffer::from_fn(w, h, |x, y| …)`: pixel coordinates.
                     ("from_fn", [w, h, syn::Expr::Closure(f)]) => {
                         let extents = [self.expr(w), self.expr(h)];
-                        let closure = self.from_fn_closure(f, extents);
+                        let closure = self.image_fn_closure(f, extents);
                         vec![extents[0], extents[1], closure]
                     }
                     _ => self.exprs(c.args.iter()),
@@ -982,7 +982,7 @@ impl Lowerer {
 
     /// The closure of `from_fn(w, h, |x, y| …)`: `x` runs over `0..w`, `y`
     /// over `0..h`.
-    fn from_fn_closure(&mut self, c: &syn::ExprClosure, extents: [ExprId; 2]) -> ExprId {
+    fn image_fn_closure(&mut self, c: &syn::ExprClosure, extents: [ExprId; 2]) -> ExprId {
         self.with_scope(|this| {
             let first = this.b.function.bindings.len();
             for (i, input) in c.inputs.iter().enumerate() {
