@@ -49,3 +49,17 @@ fn ndc(@builtin(global_invocation_id) id: vec3<u32>) {
     let p = 2.0 * (vec2<f32>(id.xy) + (hash2(id.xy ^ vec2<u32>(camera.frame)) - 0.5)) / vec2<f32>(camera.resolution) - 1.0; //~ corner-centered-jitter
     textureStore(output, vec2<i32>(id.xy), vec4<f32>(p, 0.0, 1.0));
 }
+
+fn pcg_f32(state: ptr<function, u32>) -> f32 {
+    *state = pcg(*state);
+    return f32(*state >> 8u) / 16777216.0;
+}
+
+@compute @workgroup_size(8, 8)
+fn trace_pcg(@builtin(global_invocation_id) gid: vec3<u32>) {
+    // A generator named after its algorithm, not `rand`.
+    let dims = textureDimensions(output);
+    var seed = gid.x * 1973u + gid.y * 9277u;
+    let u = (f32(gid.x) + pcg_f32(&seed) - 0.5) / f32(dims.x); //~ corner-centered-jitter
+    textureStore(output, vec2<i32>(gid.xy), vec4<f32>(u, 0.0, 0.0, 1.0));
+}

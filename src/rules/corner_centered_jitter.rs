@@ -327,9 +327,23 @@ fn shader_random(a: &Analysis, id: ExprId) -> Option<ExprId> {
         rest.chars()
             .all(|c| c.is_ascii_digit() || c == 'd' || c == 'f')
     });
-    let random = ["rand", "random", "rnd", "frand"]
-        .iter()
-        .any(|p| name == *p || name.strip_prefix(p).is_some_and(|r| r.starts_with('_')))
+    // `rand`, `rand2`, `randf`, `rand01`, `random_f32`, `pcg_f32`,
+    // `xorshift_f32`, `next_float`: a uniform sample by its name.
+    let head_len = name
+        .find(|c: char| !c.is_ascii_alphabetic())
+        .unwrap_or(name.len());
+    let (head, rest) = name.split_at(head_len);
+    let uniform_head = matches!(
+        head,
+        "rand" | "random" | "rnd" | "frand" | "randf" | "pcg" | "xorshift" | "rng"
+    );
+    let tail_ok =
+        rest.is_empty() || rest.starts_with('_') || rest.chars().all(|c| c.is_ascii_digit());
+    let random = ((uniform_head && tail_ok)
+        || matches!(
+            name.as_str(),
+            "next_float" | "uniform_float" | "rand_float" | "rng_next" | "hash_f32"
+        ))
         && !name.split('_').any(|w| {
             matches!(
                 w,
