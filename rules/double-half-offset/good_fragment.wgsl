@@ -56,3 +56,12 @@ fn fs_floor_center(@builtin(position) position: vec4<f32>) -> @location(0) vec4<
     let texel = floor(position.xy) + 0.5;
     return textureSample(src, samp, texel / params.resolution);
 }
+
+@compute @workgroup_size(8, 8)
+fn gather_quad(@builtin(global_invocation_id) gid: vec3<u32>) {
+    // A gather reads the 2x2 texels around a corner: the corner is the point.
+    let dims = vec2<f32>(textureDimensions(src));
+    let center = vec2<f32>(gid.xy) + 0.5;
+    let quad = textureGather(0, src, samp, (center + 0.5) / dims);
+    textureStore(output, vec2<i32>(gid.xy), quad);
+}

@@ -35,7 +35,7 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
                     None => continue,
                 },
             };
-            if has_edge_twin(&a, base) {
+            if has_edge_twin(&a, base) || gathers_at(&a, id) {
                 continue;
             }
             out.push(diagnostic(&a, id, base, half, evidence, via_base));
@@ -184,6 +184,22 @@ fn is_half_scaled(a: &Analysis, id: ExprId) -> bool {
         ExprKind::Binary(BinOp::Div, _, r) => a.literal(*r) == Some(2.0),
         _ => false,
     }
+}
+
+/// `textureGather(…, (center + 0.5) / dims)`: a gather reads the 2×2
+/// texels around a corner, so the corner is the point.
+fn gathers_at(a: &Analysis, add: ExprId) -> bool {
+    let mut id = add;
+    while let Some(p) = a.f.parent(id) {
+        match a.kind(p) {
+            ExprKind::Paren(_)
+            | ExprKind::Cast(_)
+            | ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => id = p,
+            ExprKind::Call(name, _) => return name.starts_with("textureGather"),
+            _ => return false,
+        }
+    }
+    false
 }
 
 /// `c - 0.5` next to `c + 0.5`: the two edges of the pixel around its
