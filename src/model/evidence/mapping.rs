@@ -1,0 +1,303 @@
+//! A pixel index normalized by its extent, and the context that says it
+//! is an edge, a graph plot or a grid of corners instead.
+
+use super::*;
+
+/// A pixel index normalized by its extent: the product `root` has `index`
+/// among its numerator factors and `extent` (or `extent - 1`) among its
+/// denominator factors.
+#[derive(Clone, Debug)]
+pub struct Mapping {
+    pub root: ExprId,
+    /// The numerator factor that holds the index (`x as f32`, `(x + rand())`).
+    pub index_factor: ExprId,
+    pub index: Index,
+    /// The denominator factor (`w as f32`, `(w - 1) as f32`).
+    pub extent_factor: ExprId,
+    pub extent: Extent,
+    /// The `E - 1` inside the denominator factor, for corner-aligned mappings.
+    pub minus_one: Option<ExprId>,
+    /// Numerator factors that are other extents: a resampling between grids.
+    pub other_extents: Vec<ExprId>,
+    pub through_lets: bool,
+}
+
+impl<'a> Analysis<'a> {
+    /// Finds a normalization of a pixel index in the product `root`.
+    /// `index_factor` decides which numerator factors count as the index.
+    pub fn mapping(
+        &self,
+        root: ExprId,
+        index_factor: &dyn Fn(&Self, ExprId) -> Option<Index>,
+    ) -> Option<Mapping> {
+        let factors = self.factors(root);
+        let mut found = None;
+        for &n in &factors.num {
+            if let Some(index) = index_factor(self, n) {
+                if found.is_some() {
+                    return None;
+                }
+                found = Some((n, index));
+            }
+        }
+        let (index_factor, index) = found?;
+        let mut matched = None;
+        for &d in &factors.den {
+            let (inner, minus_one) = self.split_minus_one(d);
+            if let Some(extent) = self.extent(inner) {
+                if self.extent_matches(&index, &extent) && self.grid_plausible(&index, &extent) {
+                    matched = Some((d, extent, minus_one));
+                    break;
+                }
+            }
+        }
+        let (extent_factor, extent, minus_one) = matched?;
+        let other_extents = factors
+            .num
+            .iter()
+            .copied()
+            .filter(|&n| n != index_factor && self.extent(n).is_some())
+            .collect();
+        Some(Mapping {
+            root,
+            index_factor,
+            index,
+            extent_factor,
+            extent,
+            minus_one,
+            other_extents,
+            through_lets: factors.through_lets,
+        })
+    }
+
+    /// `(w - 1) as f32` → (`w`, Some(`w - 1`)); `w as f32` → (`w`, None);
+    /// `height` with `let height = img.height() - 1;` → (`img.height()`,
+    /// Some(`img.height() - 1`)).
+    pub fn split_minus_one(&self, d: ExprId) -> (ExprId, Option<ExprId>) {
+        let inner = self.strip(d);
+        match self.kind(inner) {
+            ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => (*e, Some(inner)),
+            ExprKind::Var(b) => match self.let_init(*b).map(|i| self.strip(i)) {
+                Some(init) => match self.kind(init) {
+                    ExprKind::Binary(BinOp::Sub, e, one) if self.is_literal(*one, 1.0) => {
+                        (*e, Some(init))
+                    }
+                    _ => (d, None),
+                },
+                None => (d, None),
+            },
+            _ => (d, None),
+        }
+    }
+
+    /// Generic extents (`size`, `dims`) need an index that is plainly a pixel
+    /// coordinate, so that `i / size` over a lookup table stays silent.
+    pub(super) fn grid_plausible(&self, index: &Index, extent: &Extent) -> bool {
+        if extent.axis != Axis::Any || index.width > 1 {
+            return true;
+        }
+        let text = self.text(self.strip(index.expr));
+        is_pixel_index_name(text)
+            && !matches!(words(text).last().map(|s| s.as_str()), Some("i" | "j"))
+    }
+
+    /// Every `(b, extent)` such that the function normalizes `b + 1` (or a
+    /// rect's far corner `b + w`) by `extent`: with it, `b / extent` and
+    /// `(b + 1) / extent` map the two edges of a cell, not its center. Computed once per function.
+    pub fn edge_pairs(&self) -> std::collections::HashSet<(BindingId, String)> {
+        let mut out = std::collections::HashSet::new();
+        for id in self.f.ids() {
+            let ExprKind::Binary(BinOp::Add, l, r) = self.kind(id) else {
+                continue;
+            };
+            let ExprKind::Var(b) = self.kind(self.strip(*l)) else {
+                continue;
+            };
+            // `x + 1`, or a rect's far corner `x + sprite.w`.
+            if !self.is_literal(*r, 1.0) && (self.literal(*r).is_some() || self.index(*r).is_some())
+            {
+                continue;
+            }
+            let root = self.product_root(self.through_conversions(id));
+            for d in self.factors(root).den {
+                if let Some(e) = self.extent(self.split_minus_one(d).0) {
+                    out.insert((*b, e.key));
+                }
+            }
+        }
+        out
+    }
+
+    /// True when the function also normalizes `index + 1` by the same
+    /// extent (see [`Analysis::edge_pairs`]).
+    pub fn is_edge_pair(
+        &self,
+        m: &Mapping,
+        edges: &std::collections::HashSet<(BindingId, String)>,
+    ) -> bool {
+        self.index_binding(m.index.expr)
+            .is_some_and(|b| edges.contains(&(b, m.extent.key.clone())))
+    }
+
+    /// Walks up from `id` through parentheses and conversions.
+    pub fn through_conversions(&self, mut id: ExprId) -> ExprId {
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Paren(_) | ExprKind::Cast(_) => id = p,
+                _ => break,
+            }
+        }
+        id
+    }
+
+    /// Does the value of `root` become, through a function evaluated at it,
+    /// a subscript of a grid that the index `index` also subscripts? `let t
+    /// = x / (W - 1); let y = f(t); plot[row(y)][x] = '*'`: the loop plots
+    /// the graph of `f`, and the samples of a graph include both ends. An
+    /// image's `put_pixel(x, row(y), …)` is a subscript too. The row must
+    /// not read another pixel index: `src[(y + dy) * w + x]` is a lookup.
+    pub fn plots_graph(&self, root: ExprId, index: BindingId) -> bool {
+        let mut stack = vec![(root, false, 0)];
+        let mut seen = std::collections::HashSet::new();
+        while let Some((mut id, mut evaluated, hops)) = stack.pop() {
+            while let Some(p) = self.f.parent(id) {
+                match self.kind(p) {
+                    ExprKind::Paren(_) | ExprKind::Cast(_) | ExprKind::Neg(_) => {}
+                    ExprKind::Binary(op, ..) if !op.is_comparison() && *op != BinOp::Other => {}
+                    // A point of the graph: `[x as f32, f(t)]`, `Vec2::new(x, f(t))`.
+                    ExprKind::Call(name, args) if is_point(name, args) => {
+                        let other = if args[0] == id { args[1] } else { args[0] };
+                        if evaluated
+                            && self.mentions(other, index)
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                    }
+                    ExprKind::Other(elems) if elems.len() == 2 && self.text(p).starts_with('[') => {
+                        let other = if elems[0] == id { elems[1] } else { elems[0] };
+                        if evaluated
+                            && self.mentions(other, index)
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                        break;
+                    }
+                    ExprKind::Call(name, _) => {
+                        evaluated |= !is_vector_constructor(name) && !is_conversion_fn(name)
+                    }
+                    ExprKind::Method(_, name, args)
+                        if args.contains(&id)
+                            && matches!(
+                                name.as_str(),
+                                "put_pixel" | "get_pixel_mut" | "blend_pixel" | "set_pixel"
+                            ) =>
+                    {
+                        // `put_pixel(x, row, colour)`: the value is one
+                        // coordinate, the index the other.
+                        let other = match args.as_slice() {
+                            [a0, a1, ..] if *a0 == id => Some(*a1),
+                            [a0, a1, ..] if *a1 == id => Some(*a0),
+                            _ => None,
+                        };
+                        if evaluated
+                            && other.is_some_and(|o| self.mentions(o, index))
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                        break;
+                    }
+                    ExprKind::Method(_, name, _) => evaluated |= !is_conversion_fn(name),
+                    ExprKind::Index(_, i) if *i == id => {
+                        // `plot[row][x]`, `buf[row * w + x]`; not a read
+                        // displaced from another row, `src[(y + dy) * w + x]`.
+                        if evaluated
+                            && self.subscripts(p).any(|s| self.mentions(s, index))
+                            && !self.names_another_index(id, index)
+                        {
+                            return true;
+                        }
+                        // `samples[(t * n) as usize]`: a data series read at
+                        // `t` is a function of it.
+                        if self.mentions(id, index) {
+                            break;
+                        }
+                        evaluated = true;
+                    }
+                    _ => break,
+                }
+                id = p;
+            }
+            if hops < MAX_DEPTH {
+                if let Some(b) = self.let_bound_to(id) {
+                    for u in self.f.uses(b) {
+                        if seen.insert(u) {
+                            stack.push((u, evaluated, hops + 1));
+                        }
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// Does `id` read a pixel index other than `index` (`y` in `(y + dy) * w + x`)?
+    pub(super) fn names_another_index(&self, id: ExprId, index: BindingId) -> bool {
+        self.reads_any(id, |b, e| b != index && self.index(e).is_some())
+    }
+
+    /// Every subscript of the chain `grid[a][b]…` that `id` is a part of.
+    pub(super) fn subscripts(&self, mut id: ExprId) -> impl Iterator<Item = ExprId> + '_ {
+        while let Some(p) = self.f.parent(id) {
+            match self.kind(p) {
+                ExprKind::Index(base, _) if *base == id => id = p,
+                _ => break,
+            }
+        }
+        std::iter::successors(Some(id), move |&e| match self.kind(e) {
+            ExprKind::Index(base, _) => Some(*base),
+            _ => None,
+        })
+        .filter_map(move |e| match self.kind(e) {
+            ExprKind::Index(_, i) => Some(*i),
+            _ => None,
+        })
+    }
+
+    /// Does the function use `extent + 1` as a row stride
+    /// (`heights[j * (size + 1) + i]`)? Then its grid has `extent + 1`
+    /// points a row: vertices or pixel corners, which `0` and `extent` both
+    /// address.
+    pub fn strides_past_extent(&self, extent: &Extent) -> bool {
+        self.f.ids().any(|id| match self.kind(id) {
+            ExprKind::Binary(BinOp::Mul, l, r) => [*l, *r].iter().any(|&factor| {
+                matches!(self.kind(self.strip(factor)), ExprKind::Binary(BinOp::Add, e, one)
+                if self.is_literal(*one, 1.0) && {
+                    // `dims.x + 1u` strides a grid of `dims`.
+                    let k = self.key(*e);
+                    k == extent.key
+                        || k.strip_prefix(extent.key.as_str()).is_some_and(|c| c.starts_with('.'))
+                })
+            }),
+            _ => false,
+        })
+    }
+
+    /// Is the only evidence for this index that it is an integer parameter
+    /// named like a coordinate? Nothing bounds it by the extent then.
+    pub fn is_parameter_index(&self, index: &Index) -> bool {
+        self.index_binding(index.expr)
+            .is_some_and(|b| self.binding(b).origin == Origin::Param)
+    }
+
+    /// The binding an index expression reads, looking through conversions.
+    pub fn index_binding(&self, id: ExprId) -> Option<BindingId> {
+        match self.kind(self.strip(id)) {
+            ExprKind::Var(b) => Some(*b),
+            ExprKind::Field(base, _) => self.index_binding(*base),
+            _ => None,
+        }
+    }
+}
