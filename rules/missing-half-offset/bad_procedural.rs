@@ -46,3 +46,17 @@ pub fn ramp_with_float_width(width: u32, out: &mut Vec<f32>) {
         out.push(x as f32 / fw); //~ missing-half-offset
     }
 }
+
+pub fn shade_row(width: u32, aa: bool, jitter: f32) -> Vec<f32> {
+    // `x + jitter` is a sample, not a far corner: `x / width` is no edge.
+    let mut out = Vec::new();
+    for x in 0..width {
+        let u = if aa {
+            (x as f32 + jitter) / width as f32
+        } else {
+            x as f32 / width as f32 //~ missing-half-offset
+        };
+        out.push(u);
+    }
+    out
+}

@@ -40,3 +40,13 @@ fn fs_relative(@location(0) world_pos: vec2<f32>) -> @location(0) vec4<f32> {
     let tile = vec2<i32>((world_pos - camera.position) / camera.tile_size); //~ truncating-coordinate-cast
     return vec4<f32>(textureLoad(tiles, tile & vec2<i32>(63), 0)) / 255.0;
 }
+
+struct Screen { viewport_center: vec2<f32> }
+@group(0) @binding(3) var<uniform> screen: Screen;
+
+@fragment
+fn centered_tile(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    // Relative to the viewport's center, not its origin: it can be negative.
+    let tile = vec2<i32>((pos.xy - screen.viewport_center) / TILE_SIZE); //~ truncating-coordinate-cast
+    return vec4<f32>(vec2<f32>(tile), 0.0, 1.0);
+}

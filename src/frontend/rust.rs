@@ -612,7 +612,7 @@ impl Lowerer {
                     c.args.iter().collect::<Vec<_>>().as_slice(),
                 ) {
                     // `ImageBuffer::from_fn(w, h, |x, y| …)`: pixel coordinates.
-                    ("from_fn", [w, h, syn::Expr::Closure(f)]) => {
+                    ("from_fn", [w, h, syn::Expr::Closure(f)]) if is_image_type(&name) => {
                         let extents = [self.expr(w), self.expr(h)];
                         let closure = self.image_fn_closure(f, extents);
                         vec![extents[0], extents[1], closure]
@@ -972,11 +972,7 @@ impl Lowerer {
                     _ => this.bind_pat(input, None, false, &|_| Origin::Param),
                 }
             }
-            let params = (first..this.b.function.bindings.len()).collect();
-            let body = this.expr(&c.body);
-            let start = c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span);
-            let span = this.join(this.tok(start), this.at(body));
-            this.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
+            this.closure_body(c, first)
         })
     }
 
@@ -986,21 +982,28 @@ impl Lowerer {
         self.with_scope(|this| {
             let first = this.b.function.bindings.len();
             for (i, input) in c.inputs.iter().enumerate() {
-                let origin = match i {
-                    0 | 1 => Origin::FromFn {
+                // Only a plain `x` names the coordinate; `(x, y)` would not.
+                let origin = match (i, input) {
+                    (0 | 1, syn::Pat::Ident(_) | syn::Pat::Type(_)) => Origin::FromFn {
                         extent: extents[i],
                         axis: i as u8,
                     },
-                    _ => Origin::Param,
+                    _ => Origin::Opaque,
                 };
                 this.bind_pat(input, None, false, &|_| origin.clone());
             }
-            let params = (first..this.b.function.bindings.len()).collect();
-            let body = this.expr(&c.body);
-            let start = c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span);
-            let span = this.join(this.tok(start), this.at(body));
-            this.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
+            this.closure_body(c, first)
         })
+    }
+
+    /// The closure expression, once its parameters (from binding `first`
+    /// on) are bound.
+    fn closure_body(&mut self, c: &syn::ExprClosure, first: BindingId) -> ExprId {
+        let params = (first..self.b.function.bindings.len()).collect();
+        let body = self.expr(&c.body);
+        let start = c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span);
+        let span = self.join(self.tok(start), self.at(body));
+        self.push(ExprKind::Closure(params, body), span, Ty::UNKNOWN)
     }
 
     /// The origin of the bindings of a pattern iterating over `iter`, by
@@ -1251,4 +1254,11 @@ fn method_type(
 
 fn last_segment_of(name: &str) -> &str {
     name.rsplit("::").next().unwrap_or(name)
+}
+
+/// `ImageBuffer::from_fn`, `RgbImage::from_fn`: image's buffers, whose
+/// closure takes `(x, y)` (nalgebra's `from_fn` takes `(row, column)`).
+fn is_image_type(call: &str) -> bool {
+    let ty = call.rsplit("::").nth(1).unwrap_or("");
+    ty == "ImageBuffer" || ty.ends_with("Image")
 }

@@ -198,6 +198,9 @@ pub struct Function {
     pub stage: Option<Stage>,
     pub exprs: Vec<Expr>,
     pub bindings: Vec<Binding>,
+    /// The `Var` expressions reading each binding, filled in by
+    /// [`FunctionBuilder::finish`].
+    uses: Vec<Vec<ExprId>>,
 }
 
 impl Function {
@@ -235,10 +238,9 @@ impl Function {
         }
     }
 
-    /// Every `Var` expression that reads `binding`.
+    /// Every `Var` expression that reads `binding`, in order.
     pub fn uses(&self, binding: BindingId) -> impl Iterator<Item = ExprId> + '_ {
-        self.ids()
-            .filter(move |&id| self.exprs[id].kind == ExprKind::Var(binding))
+        self.uses.get(binding).into_iter().flatten().copied()
     }
 }
 
@@ -263,6 +265,7 @@ impl FunctionBuilder {
                 stage,
                 exprs: Vec::new(),
                 bindings: Vec::new(),
+                uses: Vec::new(),
             },
         }
     }
@@ -291,7 +294,17 @@ impl FunctionBuilder {
         self.function.bindings.len() - 1
     }
 
-    pub fn finish(self) -> Function {
+    pub fn finish(mut self) -> Function {
+        let f = &mut self.function;
+        let mut uses = vec![Vec::new(); f.bindings.len()];
+        for (id, e) in f.exprs.iter().enumerate() {
+            if let ExprKind::Var(b) = e.kind {
+                if let Some(u) = uses.get_mut(b) {
+                    u.push(id);
+                }
+            }
+        }
+        f.uses = uses;
         self.function
     }
 }

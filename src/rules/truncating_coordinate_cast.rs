@@ -201,6 +201,14 @@ fn floored_at(a: &Analysis, x: ExprId, lo: ExprId) -> bool {
     }
 }
 
+/// `view.viewport.xy`: where the viewport starts, which every fragment of it
+/// lies at or beyond.
+fn is_viewport_origin(text: &str) -> bool {
+    ["viewport.xy", "viewport.x", "viewport.y"]
+        .iter()
+        .any(|s| text.ends_with(s))
+}
+
 /// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
 /// box, not a position (a line's `end - start` is a signed delta).
 fn is_span(hi: &str, lo: &str) -> bool {
@@ -211,10 +219,10 @@ fn is_span(hi: &str, lo: &str) -> bool {
         ("hi", "lo"),
         ("far", "near"),
     ];
-    let (hw, lw) = (words(hi), words(lo));
+    // The same box on both sides: `bounds.max.x` and `bounds.min.x`.
     PAIRS
         .iter()
-        .any(|(h, l)| hw.iter().any(|w| w == h) && lw.iter().any(|w| w == l))
+        .any(|(h, l)| words(hi).iter().any(|w| w == h) && hi.replace(h, l) == lo)
 }
 
 /// `plot(x, fy as i32 + 1, …)`: the cast is an argument next to a pixel
@@ -334,7 +342,9 @@ fn tile_coordinate(a: &Analysis, value: ExprId) -> Option<Found> {
         return None;
     }
     // `if rel < 0.0 { return None; }`: the code handles negative positions.
-    if a.reads_any(*num, |b, _| a.sign_tested(b)) {
+    if a.tested_binding(a.unparen(*num))
+        .is_some_and(|b| a.sign_tested(b))
+    {
         return None;
     }
     let negative = can_be_negative(a, *num, 0)?;
@@ -423,7 +433,7 @@ fn can_be_negative(a: &Analysis, id: ExprId, depth: usize) -> Option<Label> {
                 || a.literal(*l).is_some()
                 || is_span(a.text(*l), a.text(*r))
                 || floored_at(a, *l, *r)
-                || (a.frag_position(*l).is_some() && a.text(*r).contains("viewport"))
+                || (a.frag_position(*l).is_some() && is_viewport_origin(a.text(*r)))
             {
                 // `width - x`: a distance from an edge, usually non-negative
                 return None;

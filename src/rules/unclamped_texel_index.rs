@@ -1,7 +1,7 @@
 use super::{Context, FixAvailability, Rule};
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Label, Level};
 use crate::model::evidence::{Analysis, Extent, IndexUse, NormCoord};
-use crate::model::{BinOp, BindingId, ExprId, ExprKind, Origin, Stage};
+use crate::model::{BinOp, ExprId, ExprKind, Origin, Stage};
 use crate::source::{Language, Span};
 
 pub const RULE: Rule = Rule {
@@ -89,48 +89,14 @@ fn scaled_coordinate(a: &Analysis, id: ExprId) -> Option<Scaled> {
         return None;
     }
     // `if !(0.0..1.0).contains(&u) { return None; }`, `if u >= 1.0 { … }`.
-    if let ExprKind::Var(b) = a.kind(a.strip(coord_factor)) {
-        if excludes_one(a, *b) {
-            return None;
-        }
+    if a.tested_below_one(coord_factor) {
+        return None;
     }
     Some(Scaled {
         extent_factor,
         extent,
         coord,
         coord_factor,
-    })
-}
-
-/// Does the code tell `u == 1.0` apart before the lookup: `u >= 1.0`,
-/// `u < 1.0`, `(0.0..1.0).contains(&u)`? (`u > 1.0` lets 1.0 through.)
-fn excludes_one(a: &Analysis, b: BindingId) -> bool {
-    a.tests_of(b).any(|(at, p)| match a.kind(p) {
-        ExprKind::Method(recv, name, args) if name == "contains" && args.contains(&at) => {
-            matches!(a.kind(a.unparen(*recv)), ExprKind::Range { inclusive: false, end: Some(e), .. }
-                if a.literal(*e).is_some_and(|v| v <= 1.0))
-        }
-        ExprKind::Binary(op, l, r) if op.is_comparison() => {
-            let (op, c) = if *l == at {
-                (*op, *r)
-            } else {
-                let mirrored = match op {
-                    BinOp::Lt => BinOp::Gt,
-                    BinOp::Le => BinOp::Ge,
-                    BinOp::Gt => BinOp::Lt,
-                    BinOp::Ge => BinOp::Le,
-                    other => *other,
-                };
-                (mirrored, *l)
-            };
-            // The threshold must part 1.0 from the values just below it.
-            a.literal(c).is_some_and(|c| match op {
-                BinOp::Ge | BinOp::Lt => (0.99..=1.0).contains(&c),
-                BinOp::Gt | BinOp::Le => (0.99..1.0).contains(&c),
-                _ => false,
-            })
-        }
-        _ => false,
     })
 }
 

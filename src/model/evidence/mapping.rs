@@ -113,9 +113,8 @@ impl<'a> Analysis<'a> {
             let ExprKind::Var(b) = self.kind(self.strip(*l)) else {
                 continue;
             };
-            // `x + 1`, or a rect's far corner `x + sprite.w`.
-            if !self.is_literal(*r, 1.0) && (self.literal(*r).is_some() || self.index(*r).is_some())
-            {
+            // `x + 1`, or a rect's far corner `x + sprite.w` (a size).
+            if !self.is_literal(*r, 1.0) && self.extent(*r).is_none() {
                 continue;
             }
             let root = self.product_root(self.through_conversions(id));
@@ -157,9 +156,18 @@ impl<'a> Analysis<'a> {
     /// image's `put_pixel(x, row(y), …)` is a subscript too. The row must
     /// not read another pixel index: `src[(y + dy) * w + x]` is a lookup.
     pub fn plots_graph(&self, root: ExprId, index: BindingId) -> bool {
+        // A graph walks one axis; a second pixel loop makes it an image.
+        if self.walks_another_axis(index) {
+            return false;
+        }
         let mut stack = vec![(root, false, 0)];
         let mut seen = std::collections::HashSet::new();
         while let Some((mut id, mut evaluated, hops)) = stack.pop() {
+            // The value `id`, a function of the index, beside `other`, which
+            // reads the index: one point of the graph.
+            let plotted = |id: ExprId, other: ExprId, evaluated: bool| {
+                evaluated && self.mentions(other, index) && !self.names_another_index(id, index)
+            };
             while let Some(p) = self.f.parent(id) {
                 match self.kind(p) {
                     ExprKind::Paren(_) | ExprKind::Cast(_) | ExprKind::Neg(_) => {}
@@ -167,19 +175,13 @@ impl<'a> Analysis<'a> {
                     // A point of the graph: `[x as f32, f(t)]`, `Vec2::new(x, f(t))`.
                     ExprKind::Call(name, args) if is_point(name, args) => {
                         let other = if args[0] == id { args[1] } else { args[0] };
-                        if evaluated
-                            && self.mentions(other, index)
-                            && !self.names_another_index(id, index)
-                        {
+                        if plotted(id, other, evaluated) {
                             return true;
                         }
                     }
                     ExprKind::Other(elems) if elems.len() == 2 && self.text(p).starts_with('[') => {
                         let other = if elems[0] == id { elems[1] } else { elems[0] };
-                        if evaluated
-                            && self.mentions(other, index)
-                            && !self.names_another_index(id, index)
-                        {
+                        if plotted(id, other, evaluated) {
                             return true;
                         }
                         break;
@@ -201,10 +203,7 @@ impl<'a> Analysis<'a> {
                             [a0, a1, ..] if *a1 == id => Some(*a0),
                             _ => None,
                         };
-                        if evaluated
-                            && other.is_some_and(|o| self.mentions(o, index))
-                            && !self.names_another_index(id, index)
-                        {
+                        if other.is_some_and(|o| plotted(id, o, evaluated)) {
                             return true;
                         }
                         break;
@@ -213,10 +212,7 @@ impl<'a> Analysis<'a> {
                     ExprKind::Index(_, i) if *i == id => {
                         // `plot[row][x]`, `buf[row * w + x]`; not a read
                         // displaced from another row, `src[(y + dy) * w + x]`.
-                        if evaluated
-                            && self.subscripts(p).any(|s| self.mentions(s, index))
-                            && !self.names_another_index(id, index)
-                        {
+                        if self.subscripts(p).any(|s| plotted(id, s, evaluated)) {
                             return true;
                         }
                         // `samples[(t * n) as usize]`: a data series read at
@@ -243,6 +239,26 @@ impl<'a> Analysis<'a> {
         false
     }
 
+    /// Does the function also walk another pixel axis (`for y in 0..h`
+    /// around `for x in 0..w`)?
+    fn walks_another_axis(&self, index: BindingId) -> bool {
+        self.f.bindings.iter().enumerate().any(|(b, binding)| {
+            b != index
+                && matches!(
+                    binding.origin,
+                    Origin::RangeIndex { .. }
+                        | Origin::PixelCoord { .. }
+                        | Origin::FromFn { .. }
+                        | Origin::Builtin(Builtin::InvocationId)
+                )
+                && self
+                    .f
+                    .uses(b)
+                    .next()
+                    .is_some_and(|u| self.index(u).is_some())
+        })
+    }
+
     /// Does `id` read a pixel index other than `index` (`y` in `(y + dy) * w + x`)?
     pub(super) fn names_another_index(&self, id: ExprId, index: BindingId) -> bool {
         self.reads_any(id, |b, e| b != index && self.index(e).is_some())
@@ -266,23 +282,40 @@ impl<'a> Analysis<'a> {
         })
     }
 
-    /// Does the function use `extent + 1` as a row stride
+    /// Does the function use `extent + 1` as a row stride of a subscript
     /// (`heights[j * (size + 1) + i]`)? Then its grid has `extent + 1`
     /// points a row: vertices or pixel corners, which `0` and `extent` both
     /// address.
     pub fn strides_past_extent(&self, extent: &Extent) -> bool {
-        self.f.ids().any(|id| match self.kind(id) {
-            ExprKind::Binary(BinOp::Mul, l, r) => [*l, *r].iter().any(|&factor| {
-                matches!(self.kind(self.strip(factor)), ExprKind::Binary(BinOp::Add, e, one)
-                if self.is_literal(*one, 1.0) && {
-                    // `dims.x + 1u` strides a grid of `dims`.
-                    let k = self.key(*e);
-                    k == extent.key
-                        || k.strip_prefix(extent.key.as_str()).is_some_and(|c| c.starts_with('.'))
-                })
-            }),
-            _ => false,
-        })
+        let strides = &self.facts().strides;
+        // `dims.x + 1u` strides a grid of `dims`.
+        strides.contains(&extent.key)
+            || strides.iter().any(|k| {
+                k.strip_prefix(extent.key.as_str())
+                    .is_some_and(|c| c.starts_with('.'))
+            })
+    }
+
+    /// `E` when `id` is `(E + 1) * …` inside a subscript.
+    pub(super) fn row_stride(&self, id: ExprId) -> Option<String> {
+        let ExprKind::Binary(BinOp::Mul, l, r) = self.kind(id) else {
+            return None;
+        };
+        let e = [*l, *r]
+            .into_iter()
+            .find_map(|factor| match self.kind(self.strip(factor)) {
+                ExprKind::Binary(BinOp::Add, e, one) if self.is_literal(*one, 1.0) => Some(*e),
+                _ => None,
+            })?;
+        let mut at = id;
+        while let Some(p) = self.f.parent(at) {
+            match self.kind(p) {
+                ExprKind::Index(_, i) if *i == at => return Some(self.key(e)),
+                ExprKind::Binary(..) | ExprKind::Paren(_) | ExprKind::Cast(_) => at = p,
+                _ => return None,
+            }
+        }
+        None
     }
 
     /// Is the only evidence for this index that it is an integer parameter

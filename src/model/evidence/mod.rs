@@ -58,17 +58,52 @@ pub struct Extent {
 }
 
 /// One function, with the source text its spans point into.
-#[derive(Clone, Copy)]
 pub struct Analysis<'a> {
     pub f: &'a Function,
     pub src: &'a SourceFile,
+    /// Facts about the whole function, computed on first use.
+    facts: std::cell::OnceCell<Facts>,
+}
+
+/// What one pass over a function finds, for questions rules ask per
+/// candidate (answering them by a scan each time is quadratic).
+#[derive(Default)]
+struct Facts {
+    /// Bindings whose sign the code tests (see [`Analysis::sign_tested`]).
+    sign_tested: std::collections::HashSet<BindingId>,
+    /// Keys `E` of every `(E + 1)` row stride inside a subscript.
+    strides: std::collections::HashSet<String>,
+    /// Keys of the values the code tells apart from 1.0 (`u >= 1.0`).
+    below_one: std::collections::HashSet<String>,
 }
 
 const MAX_DEPTH: usize = 8;
 
 impl<'a> Analysis<'a> {
     pub fn new(f: &'a Function, src: &'a SourceFile) -> Self {
-        Analysis { f, src }
+        Analysis {
+            f,
+            src,
+            facts: std::cell::OnceCell::new(),
+        }
+    }
+
+    fn facts(&self) -> &Facts {
+        self.facts.get_or_init(|| {
+            let mut facts = Facts::default();
+            for id in self.f.ids() {
+                if let Some(b) = self.sign_test(id) {
+                    facts.sign_tested.insert(b);
+                }
+                if let Some(key) = self.row_stride(id) {
+                    facts.strides.insert(key);
+                }
+                if let Some(key) = self.one_test(id) {
+                    facts.below_one.insert(key);
+                }
+            }
+            facts
+        })
     }
 
     /// The language of the function (not of the file: WGSL may be embedded
@@ -677,42 +712,102 @@ impl<'a> Analysis<'a> {
         self.reads_any(id, |v, _| v == b)
     }
 
-    /// Does the code test the sign of `b` or compare it with a literal near
+    /// Does the code test the sign of `b` or compare it with a bound near
     /// zero (`b < 0.0`, `b.x >= 0`, `b.is_sign_negative()`,
     /// `(0.0..w).contains(&b)`)? Then it has a branch for negative values.
     pub fn sign_tested(&self, b: BindingId) -> bool {
-        self.tests_of(b).any(|(at, p)| match self.kind(p) {
-            ExprKind::Method(recv, name, _) if *recv == at => {
-                matches!(
-                    name.as_str(),
-                    "is_sign_negative" | "is_sign_positive" | "signum"
-                )
-            }
-            ExprKind::Method(recv, name, args) if name == "contains" && args.contains(&at) => {
-                matches!(self.kind(self.unparen(*recv)), ExprKind::Range { .. })
-            }
-            // A bound near zero: `x < 0.0`, `px < 0.5`, `x >= 1.0`.
-            ExprKind::Binary(op, l, r) if op.is_comparison() => {
-                let other = if *l == at { *r } else { *l };
-                self.literal(other).is_some_and(|v| v.abs() <= 1.0)
-            }
-            _ => false,
-        })
+        self.facts().sign_tested.contains(&b)
     }
 
-    /// Every use of `b` (through fields, parentheses and conversions) with
-    /// the expression it is an operand of: `(b.x, b.x < 0.0)`.
-    pub fn tests_of(&self, b: BindingId) -> impl Iterator<Item = (ExprId, ExprId)> + '_ {
-        self.f.uses(b).filter_map(|u| {
-            let mut at = u;
-            while let Some(p) = self.f.parent(at) {
-                match self.kind(p) {
-                    ExprKind::Field(..) | ExprKind::Paren(_) | ExprKind::Cast(_) => at = p,
-                    _ => break,
+    /// The binding whose sign the expression `id` tests, if it is such a test.
+    fn sign_test(&self, id: ExprId) -> Option<BindingId> {
+        match self.kind(id) {
+            ExprKind::Method(recv, name, args)
+                if args.is_empty()
+                    && matches!(name.as_str(), "is_sign_negative" | "is_sign_positive") =>
+            {
+                self.tested_binding(*recv)
+            }
+            // A range that admits no negative values.
+            ExprKind::Method(recv, name, args) if name == "contains" && args.len() == 1 => {
+                match self.kind(self.unparen(*recv)) {
+                    ExprKind::Range {
+                        start: Some(lo), ..
+                    } if self.literal(*lo).is_some_and(|v| v >= 0.0) => {
+                        self.tested_binding(args[0])
+                    }
+                    _ => None,
                 }
             }
-            Some((at, self.f.parent(at)?))
-        })
+            ExprKind::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
+                let near_zero = |e: ExprId| self.literal(e).is_some_and(|v| v.abs() <= 1.0);
+                if near_zero(*r) {
+                    self.tested_binding(*l)
+                } else if near_zero(*l) {
+                    self.tested_binding(*r)
+                } else {
+                    None
+                }
+            }
+            _ => None,
+        }
+    }
+
+    /// Does the code tell the value `id` apart from 1.0 (`u >= 1.0`,
+    /// `u < 1.0`, `(0.0..1.0).contains(&u)`; `u > 1.0` lets 1.0 through)?
+    pub fn tested_below_one(&self, id: ExprId) -> bool {
+        self.facts().below_one.contains(&self.key(id))
+    }
+
+    /// The key of the value `id` tests against 1.0, if it is such a test.
+    fn one_test(&self, id: ExprId) -> Option<String> {
+        match self.kind(id) {
+            ExprKind::Method(recv, name, args) if name == "contains" && args.len() == 1 => {
+                match self.kind(self.unparen(*recv)) {
+                    ExprKind::Range {
+                        inclusive: false,
+                        end: Some(hi),
+                        ..
+                    } if self.literal(*hi).is_some_and(|v| (0.99..=1.0).contains(&v)) => {
+                        Some(self.key(args[0]))
+                    }
+                    _ => None,
+                }
+            }
+            ExprKind::Binary(op @ (BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge), l, r) => {
+                // Written as `u op c`: the threshold must part 1.0 from the
+                // values just below it.
+                let (op, value, c) = match self.literal(*r) {
+                    Some(c) => (*op, *l, c),
+                    None => {
+                        let mirrored = match op {
+                            BinOp::Lt => BinOp::Gt,
+                            BinOp::Le => BinOp::Ge,
+                            BinOp::Gt => BinOp::Lt,
+                            _ => BinOp::Le,
+                        };
+                        (mirrored, *r, self.literal(*l)?)
+                    }
+                };
+                let parts = match op {
+                    BinOp::Ge | BinOp::Lt => (0.99..=1.0).contains(&c),
+                    _ => (0.99..1.0).contains(&c),
+                };
+                parts.then(|| self.key(value))
+            }
+            _ => None,
+        }
+    }
+
+    /// `b`, `b.x`, `&b`, `b as f64`: the binding a test reads.
+    pub fn tested_binding(&self, id: ExprId) -> Option<BindingId> {
+        match self.kind(id) {
+            ExprKind::Var(b) => Some(*b),
+            ExprKind::Field(e, _) | ExprKind::Paren(e) | ExprKind::Cast(e) => {
+                self.tested_binding(*e)
+            }
+            _ => None,
+        }
     }
 
     /// Does the expression `id` read a binding for which `pred(binding, use)` holds?
