@@ -61,3 +61,7 @@ pub fn chunk_column(world_x: f32) -> i32 {
     // `trunc()` spelled out truncates just the same.
     (world_x / CHUNK_SIZE).trunc() as i32 //~ truncating-coordinate-cast
 }
+
+pub fn chunk_row(world_y: f32) -> i32 {
+    f32::trunc(world_y / CHUNK_SIZE) as i32 //~ truncating-coordinate-cast
+}

@@ -608,7 +608,7 @@ impl Lowerer {
                     return self.push(ExprKind::Other(ids), span, Ty::UNKNOWN);
                 }
                 let args = match (
-                    last_segment_of(&name),
+                    crate::model::last_segment(&name),
                     c.args.iter().collect::<Vec<_>>().as_slice(),
                 ) {
                     // `ImageBuffer::from_fn(w, h, |x, y| …)`: pixel coordinates.
@@ -1250,10 +1250,6 @@ fn method_type(
         },
         _ => Ty::UNKNOWN,
     }
-}
-
-fn last_segment_of(name: &str) -> &str {
-    name.rsplit("::").next().unwrap_or(name)
 }
 
 /// `ImageBuffer::from_fn`, `RgbImage::from_fn`: image's buffers, whose

@@ -244,6 +244,11 @@ impl Function {
     }
 }
 
+/// The last `::` segment of a path: `Vec2::new` → `new`.
+pub fn last_segment(name: &str) -> &str {
+    name.rsplit("::").next().unwrap_or(name)
+}
+
 /// Everything a front end learned about one file.
 #[derive(Clone, Debug, Default)]
 pub struct Model {

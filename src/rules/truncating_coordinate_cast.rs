@@ -149,7 +149,12 @@ fn split_coordinate(a: &Analysis, b: BindingId, casts: &[ExprId]) -> Option<Diag
 fn through_trunc(a: &Analysis, operand: ExprId) -> ExprId {
     match a.kind(a.unparen(operand)) {
         ExprKind::Method(recv, name, args) if name == "trunc" && args.is_empty() => *recv,
-        ExprKind::Call(name, args) if name == "trunc" && args.len() == 1 => args[0],
+        ExprKind::Call(name, args)
+            if matches!(name.as_str(), "trunc" | "f32::trunc" | "f64::trunc")
+                && args.len() == 1 =>
+        {
+            args[0]
+        }
         _ => operand,
     }
 }
@@ -161,12 +166,13 @@ fn floor_edits(a: &Analysis, operand: ExprId) -> Vec<Edit> {
     let rust = a.language() == Language::Rust;
     if value != operand {
         let text = a.text(value);
+        let call = a.unparen(operand);
         return vec![Edit {
-            span: a.span(a.unparen(operand)),
-            replacement: if rust {
-                format!("{text}.floor()")
-            } else {
-                format!("floor({text})")
+            span: a.span(call),
+            replacement: match a.kind(call) {
+                // `trunc(v)`, `f32::trunc(v)` → `floor(v)`, `f32::floor(v)`.
+                ExprKind::Call(name, _) => format!("{}({text})", name.replace("trunc", "floor")),
+                _ => format!("{text}.floor()"),
             },
         }];
     }

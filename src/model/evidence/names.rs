@@ -2,10 +2,7 @@
 //! coordinates, tile sizes, constructors and conversions.
 
 use super::*;
-
-pub(super) fn last_segment(name: &str) -> &str {
-    name.rsplit("::").next().unwrap_or(name)
-}
+pub(super) use crate::model::last_segment;
 
 pub(super) fn is_splat(name: &str) -> bool {
     name.ends_with("splat")
