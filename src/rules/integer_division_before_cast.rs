@@ -117,11 +117,12 @@ fn diagnostic(
         .with_primary_label("the quotient is truncated to an integer first")
         .with_label(index.evidence.span, index.evidence.message.clone())
         .with_label(a.span(den), format!("`{den_text}` is an integer extent"));
+    let parameter = a.is_parameter_index(index);
     let note = if minus_one.is_some() {
         format!(
             "for every pixel but the last, `{num_text} / {den_text}` is 0; the mapping collapses to a single value"
         )
-    } else if a.is_parameter_index(index) {
+    } else if parameter {
         format!(
             "if `{num_text}` is a pixel of an image `{den_text}` wide, it is less than `{den_text}`, so `{num_text} / {den_text}` is 0"
         )
@@ -133,7 +134,7 @@ fn diagnostic(
     d = d.with_note(note);
     // A parameter is not bounded by the extent here: its quotient may be
     // meant (a room or screen index), so the fix is not certain.
-    let applicability = if a.is_parameter_index(index) {
+    let applicability = if parameter {
         Applicability::Unsafe
     } else {
         Applicability::Safe

@@ -729,28 +729,51 @@ impl<'a> Analysis<'a> {
                 self.tested_binding(*recv)
             }
             // A range that admits no negative values.
-            ExprKind::Method(recv, name, args) if name == "contains" && args.len() == 1 => {
-                match self.kind(self.unparen(*recv)) {
+            ExprKind::Method(..) => {
+                let (range, value) = self.range_contains(id)?;
+                match self.kind(range) {
                     ExprKind::Range {
                         start: Some(lo), ..
-                    } if self.literal(*lo).is_some_and(|v| v >= 0.0) => {
-                        self.tested_binding(args[0])
-                    }
+                    } if self.literal(*lo).is_some_and(|v| v >= 0.0) => self.tested_binding(value),
                     _ => None,
                 }
             }
-            ExprKind::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
-                let near_zero = |e: ExprId| self.literal(e).is_some_and(|v| v.abs() <= 1.0);
-                if near_zero(*r) {
-                    self.tested_binding(*l)
-                } else if near_zero(*l) {
-                    self.tested_binding(*r)
-                } else {
-                    None
-                }
+            _ => {
+                let (_, value, c) = self.literal_comparison(id)?;
+                (c.abs() <= 1.0).then(|| self.tested_binding(value))?
+            }
+        }
+    }
+
+    /// `(lo..hi).contains(&v)`: the range and `v`.
+    fn range_contains(&self, id: ExprId) -> Option<(ExprId, ExprId)> {
+        match self.kind(id) {
+            ExprKind::Method(recv, name, args) if name == "contains" && args.len() == 1 => {
+                let range = self.unparen(*recv);
+                matches!(self.kind(range), ExprKind::Range { .. }).then_some((range, args[0]))
             }
             _ => None,
         }
+    }
+
+    /// An ordering comparison with a literal, written as `value op c`
+    /// (`1.0 <= u` is `u >= 1.0`).
+    fn literal_comparison(&self, id: ExprId) -> Option<(BinOp, ExprId, f64)> {
+        let ExprKind::Binary(op @ (BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge), l, r) =
+            self.kind(id)
+        else {
+            return None;
+        };
+        if let Some(c) = self.literal(*r) {
+            return Some((*op, *l, c));
+        }
+        let mirrored = match op {
+            BinOp::Lt => BinOp::Gt,
+            BinOp::Le => BinOp::Ge,
+            BinOp::Gt => BinOp::Lt,
+            _ => BinOp::Le,
+        };
+        Some((mirrored, *r, self.literal(*l)?))
     }
 
     /// Does the code tell the value `id` apart from 1.0 (`u >= 1.0`,
@@ -761,42 +784,25 @@ impl<'a> Analysis<'a> {
 
     /// The key of the value `id` tests against 1.0, if it is such a test.
     fn one_test(&self, id: ExprId) -> Option<String> {
-        match self.kind(id) {
-            ExprKind::Method(recv, name, args) if name == "contains" && args.len() == 1 => {
-                match self.kind(self.unparen(*recv)) {
-                    ExprKind::Range {
-                        inclusive: false,
-                        end: Some(hi),
-                        ..
-                    } if self.literal(*hi).is_some_and(|v| (0.99..=1.0).contains(&v)) => {
-                        Some(self.key(args[0]))
-                    }
-                    _ => None,
+        if let Some((range, value)) = self.range_contains(id) {
+            return match self.kind(range) {
+                ExprKind::Range {
+                    inclusive: false,
+                    end: Some(hi),
+                    ..
+                } if self.literal(*hi).is_some_and(|v| (0.99..=1.0).contains(&v)) => {
+                    Some(self.key(value))
                 }
-            }
-            ExprKind::Binary(op @ (BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge), l, r) => {
-                // Written as `u op c`: the threshold must part 1.0 from the
-                // values just below it.
-                let (op, value, c) = match self.literal(*r) {
-                    Some(c) => (*op, *l, c),
-                    None => {
-                        let mirrored = match op {
-                            BinOp::Lt => BinOp::Gt,
-                            BinOp::Le => BinOp::Ge,
-                            BinOp::Gt => BinOp::Lt,
-                            _ => BinOp::Le,
-                        };
-                        (mirrored, *r, self.literal(*l)?)
-                    }
-                };
-                let parts = match op {
-                    BinOp::Ge | BinOp::Lt => (0.99..=1.0).contains(&c),
-                    _ => (0.99..1.0).contains(&c),
-                };
-                parts.then(|| self.key(value))
-            }
-            _ => None,
+                _ => None,
+            };
         }
+        // The threshold must part 1.0 from the values just below it.
+        let (op, value, c) = self.literal_comparison(id)?;
+        let parts = match op {
+            BinOp::Ge | BinOp::Lt => (0.99..=1.0).contains(&c),
+            _ => (0.99..1.0).contains(&c),
+        };
+        parts.then(|| self.key(value))
     }
 
     /// `b`, `b.x`, `&b`, `b as f64`: the binding a test reads.
