@@ -2,11 +2,17 @@
 //! evidence they rest on and a typed [`FixPlan`] that the caller spells in
 //! the file's language.
 
-use crate::analysis::{FunctionFacts, ModuleFacts};
+use crate::analysis::FunctionFacts;
 use crate::api::{self, Effect};
 use crate::facts::{Evidence, Fact, Index, Offset, Pixelness};
 use crate::ir::*;
 use crate::names;
+
+mod index_as_position;
+mod missing_half_offset;
+
+pub use index_as_position::index_as_position;
+pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
 
 /// A change a fix makes, independent of the language it is spelled in.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,23 +35,23 @@ pub struct Finding {
     pub fix_is_safe: bool,
 }
 
-struct Q<'a> {
-    f: &'a Function,
-    facts: &'a FunctionFacts,
+pub(crate) struct Q<'a> {
+    pub(crate) f: &'a Function,
+    pub(crate) facts: &'a FunctionFacts,
 }
 
 impl Q<'_> {
-    fn op(&self, v: ValueId) -> &Op {
+    pub(crate) fn op(&self, v: ValueId) -> &Op {
         &self.f.values[v].op
     }
 
-    fn name(&self, i: &Index) -> String {
+    pub(crate) fn name(&self, i: &Index) -> String {
         self.name_of(i.root, 0)
             .unwrap_or_else(|| "index".to_string())
     }
 
     /// A local's name, or `gid.x` for a field of one.
-    fn name_of(&self, v: ValueId, depth: usize) -> Option<String> {
+    pub(crate) fn name_of(&self, v: ValueId, depth: usize) -> Option<String> {
         if depth > 4 {
             return None;
         }
@@ -62,7 +68,7 @@ impl Q<'_> {
 
     /// The index's evidence, with its name filled in (`{text}`, the text of
     /// a label's span, is the caller's to fill).
-    fn labels(&self, i: &Index) -> Vec<Evidence> {
+    pub(crate) fn labels(&self, i: &Index) -> Vec<Evidence> {
         let name = self.name(i);
         i.evidence
             .iter()
@@ -73,7 +79,7 @@ impl Q<'_> {
             .collect()
     }
 
-    fn effect(&self, v: ValueId) -> Option<Effect> {
+    pub(crate) fn effect(&self, v: ValueId) -> Option<Effect> {
         match self.op(v) {
             Op::Call(Callee::Method(m), _) => api::method_effect(m),
             Op::Call(Callee::Path(p), _) => api::path_effect(p),
@@ -82,7 +88,7 @@ impl Q<'_> {
     }
 
     /// The code proves `i` addresses pixels.
-    fn is_pixel(&self, i: &Index) -> bool {
+    pub(crate) fn is_pixel(&self, i: &Index) -> bool {
         i.pixel == Pixelness::Proven
             || self
                 .facts
@@ -92,7 +98,7 @@ impl Q<'_> {
 
     /// Only names say `i` (divided by `divisor`) is a pixel index: the
     /// index is named like a pixel coordinate and its extent like one.
-    fn named_pixel(&self, i: &Index, divisor: Option<ValueId>) -> bool {
+    pub(crate) fn named_pixel(&self, i: &Index, divisor: Option<ValueId>) -> bool {
         let named = |v: ValueId| {
             self.f.values[crate::analysis::strip_use(self.f, v)]
                 .name
@@ -113,7 +119,7 @@ impl Q<'_> {
     /// The function walks a grid one wider than the extent of `divisor` (a
     /// subscript `y * (E + 1) + x`, with `E` that extent or a component of
     /// it): the (w + 1) × (h + 1) pixel corners, where no half belongs.
-    fn strides_past_extent(&self, divisor: Option<ValueId>) -> bool {
+    pub(crate) fn strides_past_extent(&self, divisor: Option<ValueId>) -> bool {
         let Some(d) = divisor else {
             return false;
         };
@@ -160,7 +166,7 @@ impl Q<'_> {
         })
     }
 
-    fn divisor_value(&self, v: ValueId) -> Option<ValueId> {
+    pub(crate) fn divisor_value(&self, v: ValueId) -> Option<ValueId> {
         let mut d = match self.op(v) {
             Op::Binary(BinOp::Div, _, b) => *b,
             _ => return None,
@@ -176,7 +182,7 @@ impl Q<'_> {
 
     /// The value feeds a periodic quantity: an angle (`* 360.0`, `* TAU`,
     /// `sin`) or a hue, where half a pixel changes nothing visible.
-    fn periodic(&self, v: ValueId, depth: usize) -> bool {
+    pub(crate) fn periodic(&self, v: ValueId, depth: usize) -> bool {
         if depth > 6 || self.facts.users[v].is_empty() {
             return false;
         }
@@ -219,7 +225,7 @@ impl Q<'_> {
     /// A term added to the normalized value `v` (or to it scaled) that
     /// does not come from `root` alone: it may carry the half
     /// (`x / w + 0.5 / w`), so the mapping is not reported.
-    fn compensated(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
+    pub(crate) fn compensated(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
         if depth > 8 {
             return false;
         }
@@ -238,7 +244,7 @@ impl Q<'_> {
         })
     }
 
-    fn const_of(&self, v: ValueId) -> bool {
+    pub(crate) fn const_of(&self, v: ValueId) -> bool {
         match self.op(v) {
             Op::Const(_) => true,
             Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => self.const_of(*x),
@@ -247,7 +253,7 @@ impl Q<'_> {
     }
 
     /// `v` is computed from constants and `root` only.
-    fn derived_from(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
+    pub(crate) fn derived_from(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
         if v == root {
             return true;
         }
@@ -269,7 +275,7 @@ impl Q<'_> {
     /// The value, converted to an integer, subscripts a buffer or reads a
     /// pixel: it picks a pixel of another grid (nearest-neighbour
     /// resampling).
-    fn picks_a_pixel(&self, v: ValueId, depth: usize) -> bool {
+    pub(crate) fn picks_a_pixel(&self, v: ValueId, depth: usize) -> bool {
         if depth > 8 {
             return false;
         }
@@ -293,7 +299,7 @@ impl Q<'_> {
 
     /// The indices normalized at `+ 1` too (`(x + 1) / w` beside `x / w`:
     /// the two edges of a cell), once per function.
-    fn far_edges(&self) -> std::collections::HashSet<ValueId> {
+    pub(crate) fn far_edges(&self) -> std::collections::HashSet<ValueId> {
         self.facts
             .facts
             .iter()
@@ -304,198 +310,5 @@ impl Q<'_> {
                 _ => None,
             })
             .collect()
-    }
-}
-
-const NOTE_SCALE: &str = "for an extent of 1000: pixel 0 maps to 0.000 and pixel 999 to 0.999; pixel centers should map to 0.0005..0.9995";
-
-/// `missing-half-offset`: an integer pixel index normalized by its extent
-/// (or scaled to another grid's pixel) without the half.
-pub fn missing_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
-    let mut out = Vec::new();
-    for (f, ff) in m.functions.iter().zip(&facts.functions) {
-        let q = Q { f, facts: ff };
-        let far_edges = q.far_edges();
-        for block in &f.blocks {
-            for &v in &block.values {
-                // The mapping itself, not the reads of the local holding it.
-                let (
-                    Op::Binary(..),
-                    Fact::Normalized {
-                        index,
-                        numerator,
-                        divisor,
-                        scaled,
-                    },
-                ) = (&f.values[v].op, &ff.facts[v])
-                else {
-                    continue;
-                };
-                let proven = q.is_pixel(index);
-                if index.offset != Offset::Exact(0.0)
-                    || !(proven || q.named_pixel(index, q.divisor_value(v)))
-                {
-                    continue;
-                }
-                if q.periodic(v, 0)
-                    || far_edges.contains(&index.root)
-                    || q.compensated(v, v, 0)
-                    || q.strides_past_extent(q.divisor_value(v))
-                {
-                    continue;
-                }
-                if *scaled && !q.picks_a_pixel(v, 0) {
-                    continue;
-                }
-                let name = q.name(index);
-                let mut labels = q.labels(index);
-                labels.push(Evidence {
-                    span: *divisor,
-                    message: if *scaled {
-                        "scaled by a factor over its extent here".to_string()
-                    } else {
-                        "divided by its extent here".to_string()
-                    },
-                });
-                let root_is_int =
-                    f.values[index.root].ty.is_int() || !f.values[index.root].ty.is_float();
-                out.push(Finding {
-                    rule: "missing-half-offset",
-                    message: if *scaled {
-                        format!("pixel index `{name}` is mapped to another grid without the half-pixel offset")
-                    } else {
-                        format!("pixel index `{name}` is normalized without the half-pixel offset")
-                    },
-                    primary: f.values[*numerator].span,
-                    primary_label: "this index is a pixel's left edge, not its center".to_string(),
-                    labels,
-                    notes: vec![NOTE_SCALE.to_string()],
-                    fix: index.float.then_some(FixPlan::AddHalf {
-                        target: f.values[*numerator].span,
-                    }),
-                    fix_is_safe: !*scaled && root_is_int && proven,
-                });
-            }
-        }
-    }
-    out
-}
-
-/// The indices normalized into a periodic quantity (a hue, an angle):
-/// there half a pixel changes nothing a user can see.
-pub fn periodic_normalizations(m: &Module, facts: &ModuleFacts) -> Vec<Span> {
-    let mut out = Vec::new();
-    for (f, ff) in m.functions.iter().zip(&facts.functions) {
-        let q = Q { f, facts: ff };
-        for block in &f.blocks {
-            for &v in &block.values {
-                if !matches!(f.values[v].op, Op::Binary(..)) {
-                    continue;
-                }
-                if let Fact::Normalized { numerator, .. } = &ff.facts[v] {
-                    if q.periodic(v, 0) {
-                        out.push(f.values[*numerator].span);
-                    }
-                }
-            }
-        }
-    }
-    out
-}
-
-/// `index-as-position`: a pixel index used as a point in continuous space,
-/// measured against an extent's center `E / 2`, with no division by E.
-pub fn index_as_position(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
-    let mut out = Vec::new();
-    for (f, ff) in m.functions.iter().zip(&facts.functions) {
-        let q = Q { f, facts: ff };
-        for block in &f.blocks {
-            for &v in &block.values {
-                let pairs: Vec<(ValueId, ValueId)> = match &f.values[v].op {
-                    Op::Binary(BinOp::Sub, a, b) => vec![(*a, *b)],
-                    Op::Call(..) if q.effect(v) == Some(Effect::Distance) => match q.op(v) {
-                        Op::Call(_, args) if args.len() == 2 => {
-                            vec![(args[0], args[1]), (args[1], args[0])]
-                        }
-                        _ => vec![],
-                    },
-                    _ => vec![],
-                };
-                for (a, b) in pairs {
-                    if let Some(finding) = q.index_against_center(a, b, v) {
-                        out.push(finding);
-                        break;
-                    }
-                }
-            }
-        }
-    }
-    out
-}
-
-impl Q<'_> {
-    fn index_against_center(&self, a: ValueId, b: ValueId, at: ValueId) -> Option<Finding> {
-        let fa = &self.facts.facts[a];
-        let fb = &self.facts.facts[b];
-        let pairs: Vec<(&Fact, &Fact)> = match (fa, fb) {
-            (Fact::Tuple(xs), Fact::Tuple(cs)) if xs.len() == cs.len() => {
-                xs.iter().zip(cs).collect()
-            }
-            (Fact::Index(_), Fact::Center { .. }) => vec![(fa, fb)],
-            _ => return None,
-        };
-        let mut first: Option<(&Index, Span)> = None;
-        for (x, c) in pairs {
-            let (Fact::Index(i), Fact::Center { extent, span }) = (x, c) else {
-                return None;
-            };
-            let same = i.extent == Some(*extent)
-                || (i.extent.is_none() && self.facts.api_extents.contains(extent));
-            let pixel = self.is_pixel(i) || names::is_pixel_index_name(&self.name(i));
-            if !i.float || i.offset != Offset::Exact(0.0) || !same || !pixel {
-                return None;
-            }
-            first.get_or_insert((i, *span));
-        }
-        let (index, center) = first?;
-        // Divided by an extent somewhere after: a normalized mapping, the
-        // other rule's business.
-        if self.reaches_division(at, 0) {
-            return None;
-        }
-        let name = self.name(index);
-        let mut labels = self.labels(index);
-        labels.push(Evidence {
-            span: center,
-            message: "an extent's center, in the edge convention (pixel centers are at i + 0.5)"
-                .to_string(),
-        });
-        Some(Finding {
-            rule: "index-as-position",
-            message: format!("pixel index `{name}` is used as a position without the half-pixel offset"),
-            primary: self.f.values[a].span,
-            primary_label: "this is the pixel's corner, not its center".to_string(),
-            labels,
-            notes: vec![
-                "measured from the center at extent / 2, pixel 0 and pixel extent - 1 are not symmetric: the result is off by half a pixel".to_string(),
-            ],
-            fix: Some(FixPlan::AddHalf {
-                target: self.f.values[a].span,
-            }),
-            fix_is_safe: self.is_pixel(index),
-        })
-    }
-
-    fn reaches_division(&self, v: ValueId, depth: usize) -> bool {
-        if depth > 4 {
-            return false;
-        }
-        self.facts.users[v].iter().any(|&u| match self.op(u) {
-            Op::Binary(BinOp::Div, a, _) if *a == v => true,
-            Op::Binary(BinOp::Mul | BinOp::Add | BinOp::Sub, ..) | Op::Cast(_) | Op::Use(_) => {
-                self.reaches_division(u, depth + 1)
-            }
-            _ => false,
-        })
     }
 }
