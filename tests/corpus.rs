@@ -1,5 +1,6 @@
 //! The rule corpus: `rules/<id>/bad_*.{rs,wgsl}` with `//~ <id>` on each
-//! offending line, `bad_*.fixed.{rs,wgsl}` with the result of the fixes, and
+//! offending line, `bad_*.fixed.{rs,wgsl}` with the result of the fixes,
+//! `bad_*.{rs,wgsl}.stderr` with the human output for the file, and
 //! `good_*.{rs,wgsl}` look-alikes that must stay silent.
 //!
 //! Per case the outcome is Validated, or one or more of:
@@ -7,18 +8,26 @@
 //! - Noisy: a line without annotation is reported,
 //! - Wrong: an annotated line is reported, but by another rule,
 //! - Fix: the fixes do not converge, do not re-parse, differ from the
-//!   `.fixed` file, or leave the rule still reporting.
+//!   `.fixed` file, or leave the rule still reporting,
+//! - Snapshot: what `halfpixel check --format human --color never` prints
+//!   for the bad file alone (labels, notes, `help:` blocks and the closing
+//!   count; the file named by its path under the repository root, such as
+//!   `rules/round-to-pixel/bad_raster.rs`) differs from its `.stderr` file,
+//!   shown as a unified diff, or the `.stderr` file is missing. A `.stderr`
+//!   file without a bad case beside it fails too.
 //!
 //! Every failing case is listed before the test fails.
-//! `HALFPIXEL_BLESS=1 cargo test --test corpus` rewrites the `.fixed` files.
+//! `HALFPIXEL_BLESS=1 cargo test --test corpus` rewrites the `.fixed` and
+//! `.stderr` files and removes stale `.stderr` files.
 //! `HALFPIXEL_RULE=<rule-id> cargo test --test corpus -- --nocapture` still
 //! checks everything but prints only the cases of rules whose id contains
 //! the filter.
 
+use halfpixel::emit::{self, ColorChoice, FileOutput, Format};
 use halfpixel::fix::{fix_source, FixOptions};
 use halfpixel::rules;
 use halfpixel::source::{Language, SourceFile};
-use halfpixel::RuleFilter;
+use halfpixel::{FileReport, RuleFilter};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -154,11 +163,117 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
             ));
         }
         failures.extend(check_fix(case, &source, &report));
+        failures.extend(check_snapshot(case, &source, &report, bless));
     }
     if bless {
         bless_fixed(case, &source);
     }
     failures
+}
+
+const BLESS_HINT: &str = "HALFPIXEL_BLESS=1 cargo test --test corpus";
+
+/// A path under the repository root, with `/` separators: how snapshots
+/// name files, so that they do not depend on where the checkout is.
+fn relative(path: &Path) -> String {
+    path.strip_prefix(env!("CARGO_MANIFEST_DIR"))
+        .unwrap_or(path)
+        .to_string_lossy()
+        .replace('\\', "/")
+}
+
+/// `bad_x.rs` → `bad_x.rs.stderr`: the extension stays, since a rule may
+/// have `bad_x.rs` and `bad_x.wgsl` side by side.
+fn snapshot_path(path: &Path) -> PathBuf {
+    let mut name = path.file_name().unwrap().to_os_string();
+    name.push(".stderr");
+    path.with_file_name(name)
+}
+
+/// What `halfpixel check --format human --color never` prints for the case
+/// alone, the file named by its path under the repository root.
+fn rendered_human(case: &Case, source: &SourceFile, report: &FileReport) -> String {
+    let mut shown = source.clone();
+    shown.path = PathBuf::from(relative(&case.path));
+    let files = [FileOutput {
+        source: &shown,
+        report,
+    }];
+    let mut out = Vec::new();
+    emit::emit(Format::Human, &files, ColorChoice::Never, &mut out).unwrap();
+    String::from_utf8(out).expect("human output is UTF-8")
+}
+
+/// Compares the rendered human output with the case's `.stderr` snapshot,
+/// or (re)writes the snapshot when blessing.
+fn check_snapshot(
+    case: &Case,
+    source: &SourceFile,
+    report: &FileReport,
+    bless: bool,
+) -> Vec<String> {
+    let actual = rendered_human(case, source, report);
+    let path = snapshot_path(&case.path);
+    let shown = relative(&path);
+    let expected = std::fs::read_to_string(&path).ok();
+    if expected.as_deref() == Some(actual.as_str()) {
+        return Vec::new();
+    }
+    if bless {
+        std::fs::write(&path, &actual).unwrap();
+        return Vec::new();
+    }
+    match expected {
+        None => vec![format!(
+            "Snapshot: {shown} is missing (`{BLESS_HINT}` writes it)"
+        )],
+        Some(expected) => vec![format!(
+            "Snapshot: human output differs from {shown} (`{BLESS_HINT}` updates it):\n{}",
+            similar::TextDiff::from_lines(&expected, &actual)
+                .unified_diff()
+                .header(&shown, "actual")
+        )],
+    }
+}
+
+/// `.stderr` files under `rules/` that belong to no bad case: listed as
+/// failures, or removed when blessing.
+fn stale_snapshots(cases: &[Case], bless: bool) -> Vec<String> {
+    let live: BTreeSet<PathBuf> = cases
+        .iter()
+        .filter(|c| c.bad)
+        .map(|c| snapshot_path(&c.path))
+        .collect();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");
+    let mut stale = Vec::new();
+    for dir in std::fs::read_dir(&root).unwrap() {
+        let dir = dir.unwrap().path();
+        if !dir.is_dir() {
+            continue;
+        }
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "stderr") && !live.contains(&path) {
+                stale.push(path);
+            }
+        }
+    }
+    stale.sort();
+    if bless {
+        for path in &stale {
+            std::fs::remove_file(path).unwrap();
+        }
+        return Vec::new();
+    }
+    stale
+        .iter()
+        .map(|p| {
+            format!(
+                "Snapshot: {} belongs to no bad case (`{BLESS_HINT}` removes it)",
+                relative(p)
+            )
+        })
+        .collect()
 }
 
 fn fix_options(text: &str) -> FixOptions {
@@ -170,7 +285,7 @@ fn fix_options(text: &str) -> FixOptions {
     }
 }
 
-fn check_fix(case: &Case, source: &SourceFile, report: &halfpixel::FileReport) -> Vec<String> {
+fn check_fix(case: &Case, source: &SourceFile, report: &FileReport) -> Vec<String> {
     let mut failures = Vec::new();
     let opts = fix_options(&source.text);
     let outcome = fix_source(source, &RuleFilter::default(), &opts);
@@ -271,19 +386,21 @@ fn corpus() {
             failed += 1;
         }
         if shown {
-            let rel = case
-                .path
-                .strip_prefix(env!("CARGO_MANIFEST_DIR"))
-                .unwrap_or(&case.path);
+            let rel = relative(&case.path);
             if failures.is_empty() {
-                writeln!(report, "Validated  {}", rel.display()).unwrap();
+                writeln!(report, "Validated  {rel}").unwrap();
             } else {
                 for f in &failures {
-                    writeln!(report, "FAILED     {}: {f}", rel.display()).unwrap();
+                    writeln!(report, "FAILED     {rel}: {f}").unwrap();
                 }
             }
         }
     }
+    let stale = stale_snapshots(&cases, bless);
+    for f in &stale {
+        writeln!(report, "FAILED     {f}").unwrap();
+    }
+    failed += stale.len();
     // Every rule has a corpus, with enough forms and look-alikes in Rust.
     let cov = coverage(&cases);
     let mut thin = Vec::new();
