@@ -283,3 +283,237 @@ fn a_sign_test_after_the_split_does_not_guard_it() {
 ";
     assert_eq!(findings(Language::Rust, before), Vec::<String>::new());
 }
+
+/// What the numeric part of the lattice says of each `probe(e)` argument,
+/// in order: `+` never negative, `-` negative with evidence, `?` unknown.
+fn signs(language: Language, text: &str) -> String {
+    use halfpixel_flow::ir::{Callee, Op};
+    let source = SourceFile::new("probe", language, text);
+    let lowered = match language {
+        Language::Rust => halfpixel::frontend::rust::lower(&source),
+        Language::Wgsl => halfpixel::frontend::wgsl::lower(&source),
+    };
+    assert!(lowered.problems.is_empty(), "{:?}", lowered.problems);
+    let m = &lowered.flow;
+    let facts = halfpixel_flow::analysis::analyze(m);
+    let mut out = String::new();
+    for (f, ff) in m.functions.iter().zip(&facts.functions) {
+        for block in &f.blocks {
+            for &v in &block.values {
+                let Op::Call(callee, args) = &f.values[v].op else {
+                    continue;
+                };
+                let probe = match callee {
+                    Callee::Path(p) => p == "probe",
+                    Callee::Local(id) => m.functions[*id].name == "probe",
+                    _ => false,
+                };
+                if let (true, Some(&a)) = (probe, args.first()) {
+                    let i = ff.interval_at(a, f.values[v].block);
+                    out.push(if i.non_negative() {
+                        '+'
+                    } else if i.negative().is_some() {
+                        '-'
+                    } else {
+                        '?'
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+fn rust_signs(text: &str) -> String {
+    signs(Language::Rust, text)
+}
+
+#[test]
+fn types_constants_and_library_calls_bound_the_sign() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(n: u32, x: f32, a: Vec2, b: Vec2) {
+    probe(n);
+    probe(-1);
+    probe(2.5);
+    probe(x);
+    probe(x.abs());
+    probe(x.max(0.0));
+    probe(x.clamp(0.0, 1.0));
+    probe((a - b).length());
+    probe(a.distance(b));
+    probe(x.sqrt());
+    probe(x * x);
+    probe(x.min(-1.0));
+    probe(a.dot(b));
+    probe(a.dot(a));
+    probe(x.sin());
+}
+"
+        ),
+        "+-+?+++++++--+-"
+    );
+}
+
+#[test]
+fn differences_negations_and_offsets_can_be_negative() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(x: u32, a: f32, b: f32, w: i32) {
+    probe(x as i32 - 1);
+    probe(x as i32 + 1);
+    probe(a - b);
+    probe(-a);
+    probe((a - b) * 2.0);
+    probe((a - b) / w as f32);
+    probe(x as f32 / w as f32);
+    probe(w - w);
+    probe(x as i32 + -1);
+}
+"
+        ),
+        "-+----?+-"
+    );
+}
+
+#[test]
+fn remainders_and_fract_keep_or_drop_the_sign() {
+    // Rust's `fract` keeps the sign (`x - x.trunc()`); `rem_euclid` does not.
+    assert_eq!(
+        rust_signs(
+            "pub fn f(x: u32, a: f32, b: f32, w: i32) {
+    probe((x as i32) % w);
+    probe((x as i32 - 1) % w);
+    probe((x as i32 - 1).rem_euclid(w));
+    probe((a - b).fract());
+    probe(a.abs().fract());
+    probe((a - b).floor());
+    probe(((a - b) as i32).max(0));
+    probe(f32::fract(a - b));
+}
+"
+        ),
+        "+-+-+-+-"
+    );
+    // WGSL's `fract` is `x - floor(x)`: always in [0, 1).
+    assert_eq!(
+        signs(
+            Language::Wgsl,
+            "fn probe(v: f32) {}
+@fragment
+fn fs(@builtin(position) pos: vec4<f32>, @location(0) world: vec2<f32>) -> @location(0) vec4<f32> {
+    probe(pos.x);
+    probe(world.x - 1.0);
+    probe(fract(world.x - 1.0));
+    probe(f32(i32(pos.x) % 4));
+    return vec4<f32>(0.0);
+}
+"
+        ),
+        "+-++"
+    );
+}
+
+#[test]
+fn truncation_of_a_small_negative_is_zero() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(x: u32) {
+    probe((x as f32 - 0.5) as i32);
+    probe(x as f32 - 0.5);
+    probe((x as f32 - 1.5) as i32);
+}
+"
+        ),
+        "+--"
+    );
+}
+
+#[test]
+fn a_dominating_sign_test_bounds_the_value() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(a: f32, b: f32, v: i32) {
+    let rel = a - b;
+    probe(rel);
+    if rel < 0.0 {
+        return;
+    }
+    probe(rel);
+    if v >= 0 {
+        probe(v);
+    } else {
+        probe(v - 1);
+    }
+    if !(v > -1) {
+        return;
+    }
+    probe(v);
+}
+"
+        ),
+        "-++-+"
+    );
+    // A test placed after the use does not bound it.
+    assert_eq!(
+        rust_signs(
+            "pub fn f(a: f32, b: f32) -> f32 {
+    let rel = a - b;
+    probe(rel);
+    if rel.is_sign_negative() {
+        return 0.0;
+    }
+    probe(rel);
+    rel
+}
+"
+        ),
+        "-+"
+    );
+}
+
+#[test]
+fn loops_are_widened() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(n: i32, step: f32, start: f32) {
+    let mut i = 0;
+    while i < n {
+        probe(i);
+        i += 2;
+    }
+    let mut x = start.max(0.0);
+    for _ in 0..4 {
+        probe(x);
+        x -= step;
+    }
+    let mut k = 10;
+    loop {
+        probe(k);
+        k -= 1;
+        if k == 0 { break; }
+    }
+}
+"
+        ),
+        "+--"
+    );
+    assert_eq!(
+        signs(
+            Language::Wgsl,
+            "fn probe(v: i32) {}
+@compute @workgroup_size(8)
+fn cs(@builtin(global_invocation_id) gid: vec3<u32>) {
+    for (var dy = -1; dy <= 1; dy++) {
+        probe(dy);
+        probe(i32(gid.y) + dy);
+    }
+    for (var i = 0; i < 4; i++) {
+        probe(i);
+    }
+}
+"
+        ),
+        "--+"
+    );
+}

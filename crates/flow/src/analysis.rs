@@ -57,6 +57,9 @@ pub struct FunctionFacts {
     /// Keys of values used as pixel coordinates (a pixel read or write at
     /// them).
     pub pixel_coordinates: HashSet<Key>,
+    /// The numeric part of each value's fact: its interval and why it can
+    /// be negative.
+    pub intervals: crate::interval::Intervals,
 }
 
 impl FunctionFacts {
@@ -77,6 +80,11 @@ impl FunctionFacts {
             }
         }
         Fact::Index(index)
+    }
+
+    /// The interval of `v` where it is used, in `block`.
+    pub fn interval_at(&self, v: ValueId, block: BlockId) -> crate::interval::Interval {
+        self.intervals.at(&self.keys, &self.idom, v, block)
     }
 
     fn bound_of(&self, key: Key, block: BlockId) -> Option<&Bound> {
@@ -359,6 +367,7 @@ impl Analyzer<'_> {
             self.add_bounds(b);
         }
         let pixel_coordinates = self.pixel_coordinates();
+        let intervals = crate::interval::analyze(f, &self.keys, &self.facts, &self.idom, &order);
         FunctionFacts {
             facts: self.facts,
             keys: self.keys,
@@ -367,6 +376,7 @@ impl Analyzer<'_> {
             bounds: self.bounds,
             api_extents: self.api_extents,
             pixel_coordinates,
+            intervals,
         }
     }
 

@@ -12,12 +12,26 @@ pub enum Effect {
     Ceil,
     Round,
     Trunc,
-    Fract,
+    /// `x - x.trunc()`, in `(-1, 1)` with the sign of `x`: Rust's
+    /// `f32::fract`, nalgebra-glm's `fract` (and glam's `fract` since 0.27).
+    FractTrunc,
+    /// `x - floor(x)`, always in `[0, 1)`: WGSL's `fract`, glam's `fract_gl`.
+    FractFloor,
     RemEuclid,
     Clamp,
     Min,
     Max,
     Abs,
+    /// Never negative: a length, a square root, an exponential.
+    NonNegative,
+    /// In `[0, 1]`: WGSL `saturate`, `smoothstep`, `step`.
+    UnitInterval,
+    /// A dot product: negative when the vectors point apart.
+    Dot,
+    /// `x.is_sign_negative()` (`true`) or `x.is_sign_positive()` (`false`).
+    SignTest {
+        negative: bool,
+    },
     /// A numeric conversion to the call's type.
     Convert,
     /// `x.unwrap()` of a fallible conversion: the converted value.
@@ -41,7 +55,7 @@ pub enum Effect {
     /// `a.distance(b)`, `distance(a, b)`, `length(a - b)`.
     Distance,
     /// Periodic functions: their argument's half pixel changes nothing
-    /// visible at pixel scale.
+    /// visible at pixel scale. Their values lie in `[-1, 1]`.
     Periodic,
     /// Reads a pixel or texel at an integer position (`get_pixel(x, y)`,
     /// `textureLoad(t, p, 0)`).
@@ -99,12 +113,28 @@ const PATHS: &[(&str, Effect)] = &[
     ("f64::trunc", Effect::Trunc),
     ("libm::truncf", Effect::Trunc),
     ("libm::trunc", Effect::Trunc),
-    ("fract", Effect::Fract),
-    ("f32::fract", Effect::Fract),
+    ("fract", Effect::FractFloor),
+    ("f32::fract", Effect::FractTrunc),
+    ("f64::fract", Effect::FractTrunc),
+    ("glm::fract", Effect::FractTrunc),
+    ("nalgebra_glm::fract", Effect::FractTrunc),
+    ("rem_euclid", Effect::RemEuclid),
     ("clamp", Effect::Clamp),
     ("min", Effect::Min),
     ("max", Effect::Max),
     ("abs", Effect::Abs),
+    ("length", Effect::NonNegative),
+    ("sqrt", Effect::NonNegative),
+    ("f32::sqrt", Effect::NonNegative),
+    ("f64::sqrt", Effect::NonNegative),
+    ("libm::sqrtf", Effect::NonNegative),
+    ("libm::sqrt", Effect::NonNegative),
+    ("exp", Effect::NonNegative),
+    ("exp2", Effect::NonNegative),
+    ("saturate", Effect::UnitInterval),
+    ("smoothstep", Effect::UnitInterval),
+    ("step", Effect::UnitInterval),
+    ("dot", Effect::Dot),
     ("f32::from", Effect::Convert),
     ("f64::from", Effect::Convert),
     ("NumCast::from", Effect::Convert),
@@ -163,12 +193,26 @@ const METHODS: &[(&str, Effect)] = &[
     ("ceil", Effect::Ceil),
     ("round", Effect::Round),
     ("trunc", Effect::Trunc),
-    ("fract", Effect::Fract),
+    ("fract", Effect::FractTrunc),
+    ("fract_gl", Effect::FractFloor),
     ("rem_euclid", Effect::RemEuclid),
     ("clamp", Effect::Clamp),
     ("min", Effect::Min),
     ("max", Effect::Max),
     ("abs", Effect::Abs),
+    ("length", Effect::NonNegative),
+    ("length_squared", Effect::NonNegative),
+    ("norm", Effect::NonNegative),
+    ("norm_squared", Effect::NonNegative),
+    ("magnitude", Effect::NonNegative),
+    ("magnitude_squared", Effect::NonNegative),
+    ("sqrt", Effect::NonNegative),
+    ("exp", Effect::NonNegative),
+    ("hypot", Effect::NonNegative),
+    ("abs_diff", Effect::NonNegative),
+    ("dot", Effect::Dot),
+    ("is_sign_negative", Effect::SignTest { negative: true }),
+    ("is_sign_positive", Effect::SignTest { negative: false }),
     ("as_vec2", Effect::Convert),
     ("as_vec3", Effect::Convert),
     ("as_dvec2", Effect::Convert),
@@ -316,8 +360,11 @@ pub fn call_type(path: &str, args: &[Ty]) -> Ty {
             | Effect::Ceil
             | Effect::Round
             | Effect::Trunc
-            | Effect::Fract
+            | Effect::FractTrunc
+            | Effect::FractFloor
             | Effect::Abs
+            | Effect::NonNegative
+            | Effect::UnitInterval
             | Effect::Clamp
             | Effect::Min
             | Effect::Max,
@@ -341,7 +388,8 @@ pub fn method_type(name: &str, recv: Ty, turbofish: Option<Ty>) -> Ty {
             | Effect::Ceil
             | Effect::Round
             | Effect::Trunc
-            | Effect::Fract
+            | Effect::FractTrunc
+            | Effect::FractFloor
             | Effect::Abs
             | Effect::Clamp
             | Effect::Min
