@@ -102,22 +102,7 @@ pub fn nearest_manifest(dir: &Path) -> Option<PathBuf> {
         .find(|m| m.is_file())
 }
 
-/// `path` made absolute without touching the file system (no symlinks
-/// resolved), `.` and `..` removed.
-pub fn absolute(path: &Path) -> PathBuf {
-    let p = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    let mut out = PathBuf::new();
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            other => out.push(other),
-        }
-    }
-    out
-}
+pub use crate::walk::absolute;
 
 /// `path` relative to `base` (both made [`absolute`]): `.` for `base`
 /// itself, `../x` beside it; `path` absolute when they share no root.

@@ -5,7 +5,9 @@
 use std::ffi::OsString;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use crate::baseline::{self, Baseline};
@@ -15,7 +17,7 @@ use crate::driver::{
     self, CheckOptions, CheckRun, DependencyShaders, ExitPolicy, FixMode, Outcome, Statistics,
 };
 use crate::emit::{self, ColorChoice, FileOutput, Format};
-use crate::rules::{self, Rule};
+use crate::rules::Rule;
 use crate::suppress;
 use crate::{FileReport, RuleFilter};
 
@@ -98,10 +100,10 @@ pub struct CheckArgs {
     /// files are linted. A file named explicitly is always linted.
     pub paths: Vec<PathBuf>,
     /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Human)]
+    #[arg(long, value_parser = format_values(), default_value = "human")]
     pub format: Format,
     /// Colour the human output.
-    #[arg(long, value_enum, default_value_t = ColorChoice::Auto)]
+    #[arg(long, value_parser = color_values(), default_value = "auto")]
     pub color: ColorChoice,
     /// Run only these rules (comma-separated, repeatable).
     #[arg(long, value_delimiter = ',', value_name = "ID")]
@@ -270,12 +272,32 @@ of a virtual workspace). --exclude SPEC removes the member SPEC names; an
 Only workspace members are linted; a folder with its own Cargo.toml inside a
 package is another package.";
 
-/// Every rule `halfpixel rules` lists: the catalogue and the suppression
-/// pseudo-rules (`unused-suppression`, `invalid-suppression`).
-pub fn listed_rules() -> Vec<&'static Rule> {
-    let mut v: Vec<&'static Rule> = rules::all().iter().collect();
-    v.extend(suppress::pseudo_rules());
-    v
+pub use crate::listed_rules;
+
+/// `--format`'s values, described in `--help`.
+fn format_values() -> impl clap::builder::TypedValueParser<Value = Format> {
+    let values = Format::ALL.map(|f| PossibleValue::new(f.name()).help(f.description()));
+    PossibleValuesParser::new(values).map(|name| {
+        Format::ALL
+            .into_iter()
+            .find(|f| f.name() == name)
+            .expect("a possible value")
+    })
+}
+
+/// `--color`'s values, described in `--help`.
+fn color_values() -> impl clap::builder::TypedValueParser<Value = ColorChoice> {
+    let values = ColorChoice::ALL.map(|c| match c {
+        ColorChoice::Auto => PossibleValue::new(c.name())
+            .help("Colour when standard output is a terminal and `NO_COLOR` is not set"),
+        _ => PossibleValue::new(c.name()),
+    });
+    PossibleValuesParser::new(values).map(|name| {
+        ColorChoice::ALL
+            .into_iter()
+            .find(|c| c.name() == name)
+            .expect("a possible value")
+    })
 }
 
 fn find_rule(id: &str) -> Option<&'static Rule> {
@@ -633,8 +655,13 @@ pub fn run_check(
                 .unwrap_or_default()
         },
         dependencies: match &args.cargo {
-            Some(c) => DependencyShaders::Workspace(c.root_manifest.clone()),
-            None => DependencyShaders::NearPaths,
+            Some(c) => {
+                let manifest = c.root_manifest.clone();
+                DependencyShaders::Listed(Arc::new(move |_| {
+                    crate::cargo::dependency_shaders(&manifest)
+                }))
+            }
+            None => DependencyShaders::Listed(Arc::new(crate::cargo::dependency_dirs_near)),
         },
         config: Some(resolver),
         strict: args.strict,

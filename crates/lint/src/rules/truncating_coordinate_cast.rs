@@ -9,7 +9,7 @@ pub const RULE: Rule = Rule {
     id: "truncating-coordinate-cast",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/truncating-coordinate-cast/README.md"),
+    docs: include_str!("../../../../rules/truncating-coordinate-cast/README.md"),
     check,
 };
 

@@ -92,17 +92,30 @@ pub struct CheckOptions {
 }
 
 /// Where the Cargo dependencies whose shaders `#import`s may name are.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Default)]
 pub enum DependencyShaders {
     /// Nowhere: only the lint roots and `shader_roots`.
     #[default]
     None,
-    /// The dependencies of the workspace of this `Cargo.toml`
-    /// (`cargo halfpixel`).
-    Workspace(PathBuf),
-    /// The dependencies of the workspace nearest above each path (the
-    /// pre-commit hook runs `halfpixel check` on files, not through cargo).
-    NearPaths,
+    /// Listed by this function of the paths given to [`check_paths`], when
+    /// a shader imports something: the dependencies' folders, and a hint
+    /// for unresolved imports when they could not be listed. The
+    /// `halfpixel` package lists them with `cargo metadata`: the
+    /// dependencies of one workspace (`cargo halfpixel`), or of the
+    /// workspace nearest above each path (the pre-commit hook).
+    Listed(DependencyLister),
+}
+
+/// Lists dependency folders for [`DependencyShaders::Listed`].
+pub type DependencyLister = Arc<dyn Fn(&[PathBuf]) -> (Vec<PathBuf>, Option<String>) + Send + Sync>;
+
+impl std::fmt::Debug for DependencyShaders {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DependencyShaders::None => f.write_str("None"),
+            DependencyShaders::Listed(_) => f.write_str("Listed(..)"),
+        }
+    }
 }
 
 impl CheckOptions {
@@ -521,17 +534,16 @@ pub fn check_paths(paths: &[PathBuf], opts: &CheckOptions) -> Result<CheckRun, C
         // `cargo metadata` with dependencies costs a few hundred ms: only
         // when a shader imports something.
         let mut hint = None;
-        if opts.dependencies != DependencyShaders::None && imports_anything(&walked.files) {
-            let (dirs, h) = match &opts.dependencies {
-                DependencyShaders::Workspace(m) => crate::cargo::dependency_shaders(m),
-                _ => crate::cargo::dependency_dirs_near(paths),
-            };
-            for d in dirs {
-                if !kept.iter().any(|k| d.starts_with(k)) {
-                    kept.push(d);
+        if let DependencyShaders::Listed(list) = &opts.dependencies {
+            if imports_anything(&walked.files) {
+                let (dirs, h) = list(paths);
+                for d in dirs {
+                    if !kept.iter().any(|k| d.starts_with(k)) {
+                        kept.push(d);
+                    }
                 }
+                hint = h;
             }
-            hint = h;
         }
         library = ShaderLibrary::from_paths(&kept);
         library.set_unresolved_hint(hint);

@@ -8,7 +8,7 @@ pub const RULE: Rule = Rule {
     id: "signed-remainder-wrap",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/signed-remainder-wrap/README.md"),
+    docs: include_str!("../../../../rules/signed-remainder-wrap/README.md"),
     check,
 };
 

@@ -6,8 +6,8 @@
 //! like this:
 //!
 //! ```no_run
-//! use halfpixel::fix::{fix_source, unified_diff, write_fixed, FixOptions};
-//! # fn demo(source: &halfpixel::source::SourceFile, filter: &halfpixel::RuleFilter, diff: bool) {
+//! use halfpixel_lint::fix::{fix_source, unified_diff, write_fixed, FixOptions};
+//! # fn demo(source: &halfpixel_lint::source::SourceFile, filter: &halfpixel_lint::RuleFilter, diff: bool) {
 //! let outcome = fix_source(source, filter, &FixOptions { unsafe_fixes: false });
 //! if let Some(error) = &outcome.error {
 //!     eprintln!("{}: error: fixes not applied: {error}", source.path.display());

@@ -10,7 +10,7 @@ pub const RULE: Rule = Rule {
     id: "corner-aligned-extent",
     level: Level::Warning,
     fix: FixAvailability::Unsafe,
-    docs: include_str!("../../rules/corner-aligned-extent/README.md"),
+    docs: include_str!("../../../../rules/corner-aligned-extent/README.md"),
     check,
 };
 

@@ -111,7 +111,7 @@ fn render<W: WriteColor>(files: &[FileOutput], errors: &[InputError], w: &mut W)
 
 /// One finding as `human` renders it (its snippet and its `help:` block),
 /// for formats that carry a rendered copy (cargo's `rendered`).
-pub(super) fn render_one(f: &FileOutput, diag: &Diagnostic, color: bool) -> io::Result<String> {
+pub fn render_one(f: &FileOutput, diag: &Diagnostic, color: bool) -> io::Result<String> {
     let file = SimpleFile::new(display_path(&f.source.path), f.source.text.as_str());
     let mut buf = Vec::new();
     if color {

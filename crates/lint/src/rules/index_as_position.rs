@@ -5,7 +5,7 @@ pub const RULE: Rule = Rule {
     id: "index-as-position",
     level: Level::Warning,
     fix: FixAvailability::Sometimes,
-    docs: include_str!("../../rules/index-as-position/README.md"),
+    docs: include_str!("../../../../rules/index-as-position/README.md"),
     check,
 };
 

@@ -36,7 +36,7 @@
 
 use std::fs;
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::{Component, Path, PathBuf};
 
 use std::sync::Arc;
 
@@ -268,11 +268,11 @@ fn walk_one(root: &Path, excludes: &GlobSet, opts: &WalkOptions, out: &mut Walke
                 }
                 if stop_at_packages
                     && e.path().join("Cargo.toml").is_file()
-                    && !packages.contains(&crate::cargo::absolute(e.path()))
+                    && !packages.contains(&absolute(e.path()))
                 {
                     return false;
                 }
-                if !skip_dirs.is_empty() && skip_dirs.contains(&crate::cargo::absolute(e.path())) {
+                if !skip_dirs.is_empty() && skip_dirs.contains(&absolute(e.path())) {
                     return false;
                 }
             }
@@ -343,4 +343,21 @@ fn walk_one(root: &Path, excludes: &GlobSet, opts: &WalkOptions, out: &mut Walke
             });
         }
     }
+}
+
+/// `path` made absolute without touching the file system (no symlinks
+/// resolved), `.` and `..` removed.
+pub fn absolute(path: &Path) -> PathBuf {
+    let p = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
 }

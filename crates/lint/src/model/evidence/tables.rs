@@ -196,7 +196,7 @@ mod tests {
     /// answer what walking it answers.
     #[test]
     fn the_indexes_agree_with_the_walks_on_the_corpus() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../rules");
         let mut functions = 0;
         let mut forests = 0;
         for entry in walkdir::WalkDir::new(root)

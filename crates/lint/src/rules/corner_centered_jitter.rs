@@ -9,7 +9,7 @@ pub const RULE: Rule = Rule {
     id: "corner-centered-jitter",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/corner-centered-jitter/README.md"),
+    docs: include_str!("../../../../rules/corner-centered-jitter/README.md"),
     check,
 };
 

@@ -8,7 +8,7 @@ pub const RULE: Rule = Rule {
     id: "unclamped-texel-index",
     level: Level::Warning,
     fix: FixAvailability::Unsafe,
-    docs: include_str!("../../rules/unclamped-texel-index/README.md"),
+    docs: include_str!("../../../../rules/unclamped-texel-index/README.md"),
     check,
 };
 

@@ -7,7 +7,7 @@ pub const RULE: Rule = Rule {
     id: "integer-division-before-cast",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/integer-division-before-cast/README.md"),
+    docs: include_str!("../../../../rules/integer-division-before-cast/README.md"),
     check,
 };
 

@@ -8,7 +8,7 @@ pub const RULE: Rule = Rule {
     id: "double-half-offset",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/double-half-offset/README.md"),
+    docs: include_str!("../../../../rules/double-half-offset/README.md"),
     check,
 };
 

@@ -427,7 +427,7 @@ fn suggest(id: &str) -> Option<&'static str> {
         }
         prev[b.len()]
     }
-    crate::cli::listed_rules()
+    crate::listed_rules()
         .into_iter()
         .map(|r| (distance(id, r.id), r.id))
         .filter(|(d, _)| *d <= 3.max(id.len() / 4))
@@ -744,7 +744,7 @@ impl Resolver {
     pub fn rule_states(&self, file: &Path) -> Vec<RuleState> {
         let cfg = self.config_at(file);
         let abs = absolute(file);
-        crate::cli::listed_rules()
+        crate::listed_rules()
             .into_iter()
             .map(|rule| {
                 let id = rule.id;

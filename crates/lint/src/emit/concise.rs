@@ -62,7 +62,7 @@ pub(super) fn emit(
 }
 
 /// One finding's line, with its newline.
-pub(super) fn render_one(f: &FileOutput, d: &crate::diagnostic::Diagnostic) -> String {
+pub fn render_one(f: &FileOutput, d: &crate::diagnostic::Diagnostic) -> String {
     let lc = f
         .source
         .line_col(clamp_span(f.source, d.primary.span).start);

@@ -30,20 +30,20 @@
 //!
 //! # Cargo
 //!
-//! The cargo JSON message stream ([`cargo`], `cargo halfpixel
-//! --message-format json`) needs the workspace's packages besides the files,
-//! so it has its own entry point, [`cargo::emit`].
+//! The cargo JSON message stream (`cargo halfpixel --message-format json`)
+//! needs the workspace's packages besides the files, so it is the
+//! `halfpixel` package's (`halfpixel::emit::cargo`), built on the helpers
+//! here.
 //!
 //! # Colour
 //!
 //! Only `human` output is coloured. [`ColorChoice::Auto`] means colour when
 //! standard output is a terminal and `NO_COLOR` is unset or empty.
 
-pub mod cargo;
-mod concise;
+pub mod concise;
 mod github;
 mod gitlab;
-mod human;
+pub mod human;
 mod json;
 mod junit;
 mod sarif;
@@ -73,26 +73,58 @@ pub fn help_uri(rule: &str) -> String {
 pub const PARSE_ERROR: &str = "parse-error";
 
 /// An output format (`--format`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Format {
-    /// rustc-style diagnostics with source snippets, notes and suggested code.
     #[default]
     Human,
-    /// One line per finding: `path:line:col: level[rule-id] message`.
     Concise,
-    /// A versioned JSON document (see `docs/json-schema.md`).
     Json,
-    /// SARIF 2.1.0.
     Sarif,
-    /// GitHub Actions workflow commands (`::warning file=...::message`).
     Github,
-    /// GitLab Code Quality JSON.
     Gitlab,
-    /// JUnit XML.
     Junit,
 }
 
 impl Format {
+    /// Every format, in `--help` order.
+    pub const ALL: [Format; 7] = [
+        Format::Human,
+        Format::Concise,
+        Format::Json,
+        Format::Sarif,
+        Format::Github,
+        Format::Gitlab,
+        Format::Junit,
+    ];
+
+    /// The format's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Human => "human",
+            Format::Concise => "concise",
+            Format::Json => "json",
+            Format::Sarif => "sarif",
+            Format::Github => "github",
+            Format::Gitlab => "gitlab",
+            Format::Junit => "junit",
+        }
+    }
+
+    /// What the format's output is, for `--help`.
+    pub fn description(self) -> &'static str {
+        match self {
+            Format::Human => {
+                "rustc-style diagnostics with source snippets, notes and suggested code"
+            }
+            Format::Concise => "One line per finding: `path:line:col: level[rule-id] message`",
+            Format::Json => "A versioned JSON document (see `docs/json-schema.md`)",
+            Format::Sarif => "SARIF 2.1.0",
+            Format::Github => "GitHub Actions workflow commands (`::warning file=...::message`)",
+            Format::Gitlab => "GitLab Code Quality JSON",
+            Format::Junit => "JUnit XML",
+        }
+    }
+
     /// Formats read by programs: nothing but the document goes to stdout.
     pub fn is_machine(self) -> bool {
         !matches!(self, Format::Human | Format::Concise)
@@ -100,7 +132,7 @@ impl Format {
 }
 
 /// Whether `human` output is coloured (`--color`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ColorChoice {
     /// Colour when standard output is a terminal and `NO_COLOR` is not set.
     #[default]
@@ -110,6 +142,18 @@ pub enum ColorChoice {
 }
 
 impl ColorChoice {
+    /// Every choice, in `--help` order.
+    pub const ALL: [ColorChoice; 3] = [ColorChoice::Auto, ColorChoice::Always, ColorChoice::Never];
+
+    /// The choice's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ColorChoice::Auto => "auto",
+            ColorChoice::Always => "always",
+            ColorChoice::Never => "never",
+        }
+    }
+
     /// Resolves `Auto` against standard output and `NO_COLOR`.
     pub fn use_color(self) -> bool {
         match self {
@@ -290,7 +334,7 @@ impl std::fmt::Display for Summary {
 // ---- helpers shared by the emitters ----
 
 /// The path as shown to users: as given, with a leading `./` removed.
-pub(crate) fn display_path(path: &Path) -> String {
+pub fn display_path(path: &Path) -> String {
     let s = path.to_string_lossy();
     let s = s.strip_prefix("./").unwrap_or(&s);
     s.to_string()
@@ -298,7 +342,7 @@ pub(crate) fn display_path(path: &Path) -> String {
 
 /// A span clamped into the text and onto character boundaries, so that a
 /// slightly wrong span from a rule never makes an emitter panic.
-pub(crate) fn clamp_span(source: &SourceFile, span: Span) -> Span {
+pub fn clamp_span(source: &SourceFile, span: Span) -> Span {
     let text = &source.text;
     let mut start = span.start.min(text.len());
     while !text.is_char_boundary(start) {

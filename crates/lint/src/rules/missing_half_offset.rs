@@ -6,7 +6,7 @@ pub const RULE: Rule = Rule {
     id: "missing-half-offset",
     level: Level::Warning,
     fix: FixAvailability::Sometimes,
-    docs: include_str!("../../rules/missing-half-offset/README.md"),
+    docs: include_str!("../../../../rules/missing-half-offset/README.md"),
     check,
 };
 

@@ -8,7 +8,7 @@ pub const RULE: Rule = Rule {
     id: "round-to-pixel",
     level: Level::Warning,
     fix: FixAvailability::Safe,
-    docs: include_str!("../../rules/round-to-pixel/README.md"),
+    docs: include_str!("../../../../rules/round-to-pixel/README.md"),
     check,
 };
 
