@@ -50,13 +50,14 @@ pub fn lower_module(
     lo: usize,
     limit: usize,
 ) -> ir::Module {
+    let fn_spans = FnSpans::new(text, lo, limit);
     let user = |fun: &naga::Function, name: &str| match fun
         .expressions
         .iter()
         .find_map(|(h, _)| fun.expressions.get_span(h).to_range())
     {
         Some(r) => r.start >= lo && r.end <= limit,
-        None => fn_span(text, lo, limit, name).is_some(),
+        None => fn_spans.get(name).is_some(),
     };
     let mut ids = HashMap::new();
     let mut work = Vec::new();
@@ -88,6 +89,7 @@ pub fn lower_module(
                 lo,
                 limit,
                 ids: &ids,
+                fn_spans: &fn_spans,
             };
             Lowerer::run(&ctx, fun, fun_info, name, stage)
         })
@@ -114,23 +116,79 @@ fn fn_span(text: &str, lo: usize, limit: usize, name: &str) -> Option<(usize, us
         if after < bytes.len() && is_ident_byte(bytes[after]) {
             continue;
         }
-        let open = after + hay[after..].find('{')?;
-        let mut depth = 0usize;
-        for (i, &b) in bytes.iter().enumerate().skip(open) {
-            match b {
-                b'{' => depth += 1,
-                b'}' => {
-                    depth -= 1;
-                    if depth == 0 {
-                        return Some((lo + start, lo + i + 1));
-                    }
-                }
-                _ => {}
-            }
-        }
-        return Some((lo + start, lo + after));
+        return fn_extent(hay, lo, start, after);
     }
     None
+}
+
+/// The `fn` at `start` of `hay` (`text[lo..]`), its name ending at
+/// `after`: to its body's closing brace.
+fn fn_extent(hay: &str, lo: usize, start: usize, after: usize) -> Option<(usize, usize)> {
+    let bytes = hay.as_bytes();
+    let open = after + hay[after..].find('{')?;
+    let mut depth = 0usize;
+    for (i, &b) in bytes.iter().enumerate().skip(open) {
+        match b {
+            b'{' => depth += 1,
+            b'}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some((lo + start, lo + i + 1));
+                }
+            }
+            _ => {}
+        }
+    }
+    Some((lo + start, lo + after))
+}
+
+/// What [`fn_span`] finds for every name, from one pass over the text (a
+/// search per function made lowering quadratic in the file's length).
+struct FnSpans<'t> {
+    text: &'t str,
+    lo: usize,
+    limit: usize,
+    first: HashMap<&'t str, Option<(usize, usize)>>,
+}
+
+impl<'t> FnSpans<'t> {
+    fn new(text: &'t str, lo: usize, limit: usize) -> Self {
+        let mut first = HashMap::new();
+        if let Some(hay) = text.get(lo..limit) {
+            let bytes = hay.as_bytes();
+            let mut from = 0;
+            while let Some(pos) = hay[from..].find("fn") {
+                let start = from + pos;
+                from = start + 2;
+                if start > 0 && is_ident_byte(bytes[start - 1]) {
+                    continue;
+                }
+                let rest = hay[start + 2..].trim_start();
+                if rest.len() == hay[start + 2..].len() {
+                    continue;
+                }
+                let at = hay.len() - rest.len();
+                let end = at + rest.bytes().take_while(|&b| is_ident_byte(b)).count();
+                first
+                    .entry(&hay[at..end])
+                    .or_insert_with(|| fn_extent(hay, lo, start, end));
+            }
+        }
+        FnSpans {
+            text,
+            lo,
+            limit,
+            first,
+        }
+    }
+
+    fn get(&self, name: &str) -> Option<(usize, usize)> {
+        if name.bytes().all(is_ident_byte) {
+            self.first.get(name).copied().flatten()
+        } else {
+            fn_span(self.text, self.lo, self.limit, name)
+        }
+    }
 }
 
 struct Ctx<'a> {
@@ -139,6 +197,7 @@ struct Ctx<'a> {
     lo: usize,
     limit: usize,
     ids: &'a HashMap<Handle<naga::Function>, FunctionId>,
+    fn_spans: &'a FnSpans<'a>,
 }
 
 fn scalar_of(kind: naga::ScalarKind) -> Scalar {
@@ -297,7 +356,9 @@ impl<'a> Lowerer<'a> {
         name: String,
         stage: Option<Stage>,
     ) -> ir::Function {
-        let span = fn_span(ctx.text, ctx.lo, ctx.limit, &name)
+        let span = ctx
+            .fn_spans
+            .get(&name)
             .map(|(s, e)| Span::new(s - ctx.lo, e - ctx.lo))
             .unwrap_or_default();
         let (tys, shapes) = types(ctx.module, fun, info);
