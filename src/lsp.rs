@@ -39,6 +39,7 @@ use crate::config::{self, Resolver};
 use crate::diagnostic::{Applicability, Diagnostic, Fix, Level};
 use crate::fix::{self, FixOptions, LineEnding};
 use crate::frontend::wgsl::ShaderLibrary;
+use crate::incremental::Incremental;
 use crate::source::{Language, SourceFile, Span};
 use crate::{driver, rules, FileReport, Problem, RuleFilter};
 
@@ -76,20 +77,30 @@ pub fn serve(input: impl Read + Send + 'static, output: impl Write + 'static) ->
         .name("halfpixel-lsp-reader".into())
         .spawn(move || read_loop(BufReader::new(input), tx))
         .expect("start the reader thread");
-    let (jobs, job_rx) = crossbeam_channel::unbounded::<Job>();
+    let (jobs, job_rx) = crossbeam_channel::unbounded::<Work>();
     let (done_tx, done) = crossbeam_channel::unbounded::<Done>();
     std::thread::Builder::new()
         .name("halfpixel-lsp-lint".into())
         .stack_size(driver::STACK_SIZE)
         .spawn(move || {
-            for job in job_rx {
+            // What the last lint of each document found, for the next.
+            let mut kept: HashMap<String, Incremental> = HashMap::new();
+            for work in job_rx {
+                let job = match work {
+                    Work::Lint(job) => job,
+                    Work::Forget(uri) => {
+                        kept.remove(uri.as_str());
+                        continue;
+                    }
+                };
                 let report = if job.excluded {
                     FileReport {
                         analysed: true,
                         ..FileReport::default()
                     }
                 } else {
-                    lint_document(&job.source, &job.filter, &job.library)
+                    let cache = kept.entry(job.uri.as_str().to_string()).or_default();
+                    lint_incrementally(cache, &job.source, &job.filter, &job.library)
                 };
                 let done = Done {
                     uri: job.uri,
@@ -322,6 +333,13 @@ fn parse_uri(s: &str) -> Option<lsp::Uri> {
 
 // ---------------------------------------------------------------- linting
 
+/// What the lint thread is asked to do.
+enum Work {
+    Lint(Job),
+    /// The document closed: drop what was kept for it.
+    Forget(lsp::Uri),
+}
+
 struct Job {
     uri: lsp::Uri,
     version: i32,
@@ -357,6 +375,27 @@ fn lint_document(source: &SourceFile, filter: &RuleFilter, library: &ShaderLibra
     report
 }
 
+/// [`lint_document`], reusing what `cache` kept of the document's last
+/// lint (see [`crate::incremental`]).
+fn lint_incrementally(
+    cache: &mut Incremental,
+    source: &SourceFile,
+    filter: &RuleFilter,
+    library: &ShaderLibrary,
+) -> FileReport {
+    driver::check_incrementally(cache, source, filter, library).unwrap_or_else(|message| {
+        FileReport {
+            diagnostics: Vec::new(),
+            problems: vec![Problem {
+                message,
+                span: None,
+            }],
+            analysed: false,
+            ..FileReport::default()
+        }
+    })
+}
+
 /// A lint result and the text it was made from.
 #[derive(Clone)]
 struct Linted {
@@ -373,6 +412,8 @@ struct Document {
     source: Arc<SourceFile>,
     /// The last result for this document, for code actions.
     linted: Option<Linted>,
+    /// When the text last changed.
+    changed: Option<Instant>,
 }
 
 // ----------------------------------------------------------------- server
@@ -403,7 +444,7 @@ struct Server {
     docs: HashMap<lsp::Uri, Document>,
     /// Documents waiting to be linted, and when they may be.
     pending: HashMap<lsp::Uri, Instant>,
-    jobs: Sender<Job>,
+    jobs: Sender<Work>,
     busy: bool,
 }
 
@@ -414,7 +455,7 @@ fn invalid_params(e: serde_json::Error) -> (ErrorCode, String) {
 }
 
 impl Server {
-    fn new(out: Box<dyn Write>, jobs: Sender<Job>) -> Self {
+    fn new(out: Box<dyn Write>, jobs: Sender<Work>) -> Self {
         Server {
             out,
             initialized: false,
@@ -821,6 +862,7 @@ impl Server {
                 path,
                 source,
                 linted: None,
+                changed: None,
             },
         );
         self.pending.insert(uri.clone(), Instant::now());
@@ -848,8 +890,15 @@ impl Server {
         }
         doc.source = Arc::new(source);
         doc.version = p.text_document.version;
-        self.pending
-            .insert(uri.clone(), Instant::now() + self.debounce);
+        // The first change after a quiet spell is linted at once; changes
+        // that follow it within the debounce delay wait for quiet.
+        let now = Instant::now();
+        let quiet = doc
+            .changed
+            .is_none_or(|last| now.duration_since(last) >= self.debounce);
+        doc.changed = Some(now);
+        let due = if quiet { now } else { now + self.debounce };
+        self.pending.insert(uri.clone(), due);
         self.shader_changed(&uri);
     }
 
@@ -858,6 +907,7 @@ impl Server {
         let Some(doc) = self.docs.remove(uri) else {
             return;
         };
+        let _ = self.jobs.send(Work::Forget(uri.clone()));
         self.notify(
             "textDocument/publishDiagnostics",
             lsp::PublishDiagnosticsParams::new(uri.clone(), Vec::new(), None),
@@ -980,7 +1030,7 @@ impl Server {
             filter,
             excluded,
         };
-        self.busy = self.jobs.send(job).is_ok();
+        self.busy = self.jobs.send(Work::Lint(job)).is_ok();
     }
 
     /// The rules and levels the configuration sets for `path`, and whether

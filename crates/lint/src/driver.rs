@@ -832,6 +832,26 @@ pub fn check_source_in(
     })
 }
 
+/// [`check_source_in`] through `cache`, which keeps what the last lint of
+/// the same document found (see [`crate::incremental`]): the same report.
+/// After a panic the cache starts afresh.
+pub fn check_incrementally(
+    cache: &mut crate::incremental::Incremental,
+    source: &SourceFile,
+    filter: &RuleFilter,
+    shaders: &ShaderLibrary,
+) -> Result<FileReport, String> {
+    install_panic_hook();
+    let report = guarded(&source.path, || {
+        nesting_guard(source).unwrap_or_else(|| cache.lint(source, filter, shaders))
+    });
+    if report.is_err() {
+        *cache = crate::incremental::Incremental::new();
+        proc_macro2::extra::invalidate_current_thread_spans();
+    }
+    report
+}
+
 thread_local! {
     static IN_GUARD: Cell<bool> = const { Cell::new(false) };
     static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };

@@ -13,6 +13,7 @@ pub mod driver;
 pub mod emit;
 pub mod fix;
 pub mod frontend;
+pub mod incremental;
 pub mod manifest;
 pub mod model;
 pub mod rules;
@@ -113,13 +114,26 @@ pub fn lint_with(
     shaders: &frontend::wgsl::ShaderLibrary,
 ) -> FileReport {
     let lowered = lower(source, shaders);
+    let diagnostics = diagnose(source, filter, &lowered.model, &lowered.flow);
+    report(source, filter, diagnostics, lowered)
+}
+
+/// The findings of the enabled rules on `model` and `flow` (a file's, or
+/// functions of it that call only each other), configured names' safe
+/// fixes made unsafe; unsorted, suppressions not applied.
+pub(crate) fn diagnose(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    model: &model::Model,
+    flow: &halfpixel_flow::ir::Module,
+) -> Vec<Diagnostic> {
     let hints = model::evidence::Hints::new(filter.names.clone());
-    let facts = halfpixel_flow::analysis::analyze(&lowered.flow);
+    let facts = halfpixel_flow::analysis::analyze(flow);
     let ctx = rules::Context {
         source,
-        model: &lowered.model,
+        model,
         hints: &hints,
-        flow: &lowered.flow,
+        flow,
         facts: &facts,
     };
     let mut diagnostics = Vec::new();
@@ -134,6 +148,17 @@ pub fn lint_with(
             unsafe_if_hinted(d, &hinted);
         }
     }
+    diagnostics
+}
+
+/// The file's report from the findings of [`diagnose`]: sorted, de-duplicated,
+/// suppressions and configured levels applied.
+pub(crate) fn report(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    mut diagnostics: Vec<Diagnostic>,
+    lowered: frontend::Lowered,
+) -> FileReport {
     diagnostics.sort_by(|a, b| (a.primary.span, a.rule).cmp(&(b.primary.span, b.rule)));
     diagnostics.dedup_by(|a, b| a.rule == b.rule && a.primary.span == b.primary.span);
     let mut diagnostics = suppress::apply_with(source, diagnostics, filter, &lowered.statements);

@@ -227,7 +227,7 @@ fn literal_delimiters(token: &str) -> Option<(usize, usize)> {
 
 /// What `syn::parse_file` strips before parsing: a byte-order mark and a
 /// shebang line. Returns the offset of the rest and the rest.
-fn strip_prelude(text: &str) -> (usize, &str) {
+pub(crate) fn strip_prelude(text: &str) -> (usize, &str) {
     let mut offset = 0;
     if text.starts_with('\u{feff}') {
         offset = '\u{feff}'.len_utf8();
@@ -247,12 +247,68 @@ fn byte_span(span: proc_macro2::Span, offset: usize) -> Span {
     Span::new(range.start + offset, range.end + offset)
 }
 
+/// The 1-based lines of `content` near a `halfpixel` comment, where
+/// statement extents are wanted: such a line, the rest of a block comment
+/// opened on it, the comment lines below, and the code line after them.
+pub(crate) fn marked_lines(content: &str) -> std::collections::BTreeSet<usize> {
+    let text: Vec<&str> = content.lines().collect();
+    let mut lines = std::collections::BTreeSet::new();
+    for (i, line) in text.iter().enumerate() {
+        if line.contains("halfpixel") {
+            let mut next = i;
+            if line.rfind("/*") > line.rfind("*/") {
+                while next + 1 < text.len() && !text[next].contains("*/") {
+                    next += 1;
+                }
+            }
+            next += 1;
+            while next < text.len() && text[next].trim_start().starts_with("//") {
+                next += 1;
+            }
+            lines.extend(i + 1..=next + 1);
+        }
+    }
+    lines
+}
+
+/// The model's functions and the statement extents of `file`, a part of a
+/// source text (whole items) starting `offset` bytes and `line` lines into
+/// it; `marked` holds the source's [`marked_lines`], `None` when it
+/// mentions no `halfpixel`. The same as lowering the whole text gives for
+/// those items.
+pub(crate) fn lower_part(
+    file: &syn::File,
+    offset: usize,
+    line: usize,
+    marked: Option<&std::collections::BTreeSet<usize>>,
+) -> (Vec<crate::model::Function>, Vec<Span>) {
+    let mut collector = Collector {
+        offset,
+        functions: Vec::new(),
+    };
+    collector.visit_file(file);
+    let mut spans = Vec::new();
+    if let Some(marked) = marked {
+        let mut statements = Statements {
+            offset,
+            line_base: line,
+            spans: Vec::new(),
+            lines: marked.clone(),
+        };
+        statements.visit_file(file);
+        spans = statements.spans;
+    }
+    (collector.functions, spans)
+}
+
 /// The byte ranges of statements, items, impl and trait items and match
 /// arms, for suppression comments. Only near the lines that mention
 /// `halfpixel`: a node's exact span costs a walk over its tokens, so blocks
 /// and functions that hold none of those lines are not entered.
 struct Statements {
     offset: usize,
+    /// Lines of the parsed text before its first (part of a file).
+    line_base: usize,
     spans: Vec<Span>,
     /// 1-based lines of `halfpixel` comments and the code lines after them.
     lines: std::collections::BTreeSet<usize>,
@@ -260,34 +316,19 @@ struct Statements {
 
 impl Statements {
     fn new(offset: usize, content: &str) -> Self {
-        let text: Vec<&str> = content.lines().collect();
-        let mut lines = std::collections::BTreeSet::new();
-        for (i, line) in text.iter().enumerate() {
-            if line.contains("halfpixel") {
-                // This line, the rest of a block comment opened on it, the
-                // comment lines below, and the code line after them.
-                let mut next = i;
-                if line.rfind("/*") > line.rfind("*/") {
-                    while next + 1 < text.len() && !text[next].contains("*/") {
-                        next += 1;
-                    }
-                }
-                next += 1;
-                while next < text.len() && text[next].trim_start().starts_with("//") {
-                    next += 1;
-                }
-                lines.extend(i + 1..=next + 1);
-            }
-        }
         Statements {
             offset,
+            line_base: 0,
             spans: Vec::new(),
-            lines,
+            lines: marked_lines(content),
         }
     }
 
     fn near(&self, from: proc_macro2::Span, to: proc_macro2::Span) -> bool {
-        let (a, b) = (from.start().line, to.end().line);
+        let (a, b) = (
+            from.start().line + self.line_base,
+            to.end().line + self.line_base,
+        );
         a <= b && self.lines.range(a..=b).next().is_some()
     }
 

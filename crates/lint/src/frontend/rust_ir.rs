@@ -20,27 +20,84 @@ use syn::visit::Visit;
 
 /// Lowers a parsed file whose text starts `offset` bytes into the source.
 pub fn lower_file(file: &syn::File, offset: usize) -> Module {
-    let mut uses = HashMap::new();
+    let scope = FileScope::new(use_entries(file), &fn_names(file));
+    let mut module = Module::default();
+    lower_into(file, offset, &scope, &mut module);
+    module
+}
+
+/// What a function sees of the rest of its file: the paths `use` items
+/// name, and the file's functions by name (the last of a name wins).
+#[derive(Default)]
+pub struct FileScope {
+    uses: HashMap<String, String>,
+    fns: HashMap<String, usize>,
+    /// The names looked up among `fns`, in order.
+    looked_up: std::cell::RefCell<Vec<String>>,
+}
+
+impl FileScope {
+    /// `uses` as [`use_entries`] lists them (later ones win), `fns` in the
+    /// order of the module's functions.
+    pub fn new(uses: impl IntoIterator<Item = (String, String)>, fns: &[String]) -> Self {
+        FileScope {
+            uses: uses.into_iter().collect(),
+            fns: fns
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (n.clone(), i))
+                .collect(),
+            looked_up: Default::default(),
+        }
+    }
+
+    /// The function a call of `name` calls, without recording the lookup.
+    pub fn function(&self, name: &str) -> Option<usize> {
+        self.fns.get(name).copied()
+    }
+
+    fn local_fn(&self, name: &str) -> Option<usize> {
+        self.looked_up.borrow_mut().push(name.to_string());
+        self.fns.get(name).copied()
+    }
+
+    /// The names lowering looked up among the file's functions so far
+    /// (what a function's IR depends on besides its own text), emptied.
+    pub fn take_looked_up(&self) -> Vec<String> {
+        std::mem::take(&mut self.looked_up.borrow_mut())
+    }
+}
+
+/// The `(name, path)` of each name the file's top-level `use` items bring
+/// into scope, in order.
+pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
+    let mut uses = Vec::new();
     for item in &file.items {
         if let syn::Item::Use(u) = item {
             collect_use(&u.tree, &mut Vec::new(), &mut uses);
         }
     }
+    uses
+}
+
+/// The names of the functions [`lower_into`] lowers, in its order.
+pub fn fn_names(file: &syn::File) -> Vec<String> {
     let mut names = Collector { items: Vec::new() };
     names.visit_file(file);
-    let local_fns: HashMap<String, usize> = names
-        .items
-        .iter()
-        .enumerate()
-        .map(|(i, (n, _, _))| (n.clone(), i))
-        .collect();
-    let mut module = Module::default();
+    names.items.into_iter().map(|(n, _, _)| n).collect()
+}
+
+/// Lowers the functions of `file` (a whole file, or the items of a part of
+/// one, starting `offset` bytes into the source) into `module`, resolving
+/// names in `scope`.
+pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &mut Module) {
+    let mut names = Collector { items: Vec::new() };
+    names.visit_file(file);
     for (name, sig, body) in &names.items {
         let mut l = Lowerer {
             b: Builder::new(name.clone(), span_of(sig, offset), None),
             offset,
-            uses: &uses,
-            local_fns: &local_fns,
+            scope,
             scopes: vec![HashMap::new()],
             loops: Vec::new(),
             aggregates: HashMap::new(),
@@ -83,7 +140,6 @@ pub fn lower_file(file: &syn::File, offset: usize) -> Module {
         l.b.terminate(end, Terminator::Return(result));
         module.functions.push(l.b.finish());
     }
-    module
 }
 
 type Item<'a> = (String, &'a syn::Signature, &'a syn::Block);
@@ -109,7 +165,7 @@ impl<'f> Visit<'f> for Collector<'f> {
     }
 }
 
-fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut HashMap<String, String>) {
+fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(String, String)>) {
     match tree {
         syn::UseTree::Path(p) => {
             prefix.push(p.ident.to_string());
@@ -121,15 +177,15 @@ fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut HashMap<
             if name != "self" {
                 let mut full = prefix.clone();
                 full.push(name.clone());
-                out.insert(name, full.join("::"));
+                out.push((name, full.join("::")));
             } else if let Some(last) = prefix.last() {
-                out.insert(last.clone(), prefix.join("::"));
+                out.push((last.clone(), prefix.join("::")));
             }
         }
         syn::UseTree::Rename(r) => {
             let mut full = prefix.clone();
             full.push(r.ident.to_string());
-            out.insert(r.rename.to_string(), full.join("::"));
+            out.push((r.rename.to_string(), full.join("::")));
         }
         syn::UseTree::Group(g) => {
             for t in &g.items {
@@ -206,8 +262,7 @@ struct Loop {
 struct Lowerer<'a> {
     b: Builder,
     offset: usize,
-    uses: &'a HashMap<String, String>,
-    local_fns: &'a HashMap<String, usize>,
+    scope: &'a FileScope,
     scopes: Vec<HashMap<String, Var>>,
     loops: Vec<Loop>,
     /// Tuples and struct literals built here, by field name, so reading a
@@ -454,7 +509,7 @@ impl Lowerer<'_> {
         let segs: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
         let mut out = Vec::new();
         if let Some(first) = segs.first() {
-            match self.uses.get(first) {
+            match self.scope.uses.get(first) {
                 Some(full) => out.push(full.clone()),
                 None => out.push(first.clone()),
             }
@@ -917,8 +972,8 @@ impl Lowerer<'_> {
                 let name = p.path.segments[0].ident.to_string();
                 if single && self.lookup(&name).is_some() {
                     None
-                } else if single && self.local_fns.contains_key(&name) {
-                    Some(Callee::Local(self.local_fns[&name]))
+                } else if let Some(id) = single.then(|| self.scope.local_fn(&name)).flatten() {
+                    Some(Callee::Local(id))
                 } else {
                     Some(Callee::Path(self.resolve_path(&p.path)))
                 }

@@ -1,0 +1,584 @@
+//! Linting a Rust text again after an edit, redoing only what the edit can
+//! change: the language server's path to [`crate::lint_with`]'s result.
+//!
+//! The text is cut into *parts*: runs of whole lines, each ending with a
+//! top-level item (`fn`, `impl`, `mod`, `use`, …). A part is parsed alone;
+//! the front ends and rules see only whole items, so each part lowers as it
+//! does in the whole file. What a part's functions depend on outside the
+//! part is the file's `use` items and the functions it calls: parts joined
+//! by calls (the names their lowering looked up among the file's
+//! functions, in either direction) form a *group*, which the analysis sees
+//! as a module of its own: its facts (summaries of callees, the facts
+//! callers pass, the rounds until they settle) are those of the whole file,
+//! as no fact crosses a function boundary except along a call.
+//!
+//! A group's findings are kept, keyed by the texts of its parts in order
+//! (and the lines near suppression comments in them), and reused with
+//! their spans moved with their parts; the rest (sorting, suppressions,
+//! levels) is redone for the whole file. Anything else — a part that does
+//! not parse alone, inner attributes after the first part, WGSL embedded in
+//! Rust, a WGSL file — is linted whole. The result always equals
+//! [`crate::lint_with`]'s (`tests/incremental.rs` checks it edit by edit).
+
+use std::collections::{BTreeSet, HashMap};
+use std::rc::Rc;
+
+use halfpixel_flow::ir::{self, Callee, Op};
+
+use crate::diagnostic::Diagnostic;
+use crate::frontend::{self, rust_ir, wgsl::ShaderLibrary};
+use crate::source::{Language, SourceFile, Span};
+use crate::{FileReport, RuleFilter};
+
+/// What is kept between lints of one document.
+#[derive(Default)]
+pub struct Incremental {
+    /// What the kept groups were linted under.
+    settings: Option<Settings>,
+    parts: HashMap<Rc<str>, PartInfo>,
+    groups: HashMap<GroupKey, GroupResult>,
+    last: Option<Reuse>,
+}
+
+/// How the last lint went: `None` in [`Incremental::reuse`] when the text
+/// was linted whole.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Reuse {
+    /// Groups of functions whose findings were kept.
+    pub kept: usize,
+    /// Groups linted anew.
+    pub linted: usize,
+}
+
+/// What every group's findings depend on besides its own text.
+#[derive(PartialEq)]
+struct Settings {
+    filter: String,
+    uses: Vec<(String, String)>,
+    statements: bool,
+}
+
+/// What a part's text says, wherever it is in the file.
+struct PartInfo {
+    fn_names: Vec<String>,
+    uses: Vec<(String, String)>,
+    inner_attributes: bool,
+    /// The names its lowering looked up among the file's functions.
+    looked_up: Vec<String>,
+}
+
+/// The parts of a group in order: their texts and, relative to each part,
+/// the lines near `halfpixel` comments.
+type GroupKey = Vec<(Rc<str>, Vec<usize>)>;
+
+struct GroupResult {
+    /// Where its parts were when the findings were made.
+    ranges: Vec<Span>,
+    diagnostics: Vec<Diagnostic>,
+    statements: Vec<Span>,
+}
+
+/// A part of the text being linted.
+struct Part<'t> {
+    span: Span,
+    /// 0-based line of its start.
+    line: usize,
+    text: &'t str,
+    file: Option<syn::File>,
+    /// Its functions' IR, with `Callee::Local` ids of the whole file.
+    flow: Option<Vec<ir::Function>>,
+    /// Index in the file's functions of its first function.
+    first_fn: usize,
+}
+
+impl Incremental {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// [`crate::lint_with`]'s report for `source`, reusing what earlier
+    /// calls found for unchanged groups of functions.
+    pub fn lint(
+        &mut self,
+        source: &SourceFile,
+        filter: &RuleFilter,
+        shaders: &ShaderLibrary,
+    ) -> FileReport {
+        self.last = None;
+        let report = match self.lint_parts(source, filter) {
+            Some(report) => report,
+            None => {
+                self.last = None;
+                self.settings = None;
+                self.groups.clear();
+                crate::lint_with(source, filter, shaders)
+            }
+        };
+        if source.language == Language::Rust {
+            proc_macro2::extra::invalidate_current_thread_spans();
+        }
+        report
+    }
+
+    /// How much of the last lint was reused; `None` when it linted the
+    /// text whole.
+    pub fn reuse(&self) -> Option<Reuse> {
+        self.last
+    }
+
+    /// `None` when the text must be linted whole.
+    fn lint_parts(&mut self, source: &SourceFile, filter: &RuleFilter) -> Option<FileReport> {
+        // Only a Rust front end reads embedded shaders, and only in calls
+        // of a path ending in `Wgsl`.
+        if source.language != Language::Rust || source.text.contains("Wgsl") {
+            return None;
+        }
+        let (offset, content) = frontend::rust::strip_prelude(&source.text);
+        let mut parts: Vec<Part> = Vec::new();
+        let mut line = 0;
+        for span in split(content) {
+            let text = &content[span.start..span.end];
+            parts.push(Part {
+                span: span.shifted(offset),
+                line,
+                text,
+                file: None,
+                flow: None,
+                first_fn: 0,
+            });
+            line += text.bytes().filter(|&b| b == b'\n').count();
+        }
+        // Each new text parsed once; its names and `use`s read.
+        let mut used: HashMap<Rc<str>, PartInfo> = HashMap::with_capacity(parts.len());
+        for (i, p) in parts.iter_mut().enumerate() {
+            if used.contains_key(p.text) {
+                continue;
+            }
+            let info = match self.parts.remove_entry(p.text) {
+                Some(kept) => kept,
+                None => {
+                    let file = syn::parse_str::<syn::File>(p.text).ok()?;
+                    let info = PartInfo {
+                        fn_names: rust_ir::fn_names(&file),
+                        uses: rust_ir::use_entries(&file),
+                        inner_attributes: !file.attrs.is_empty(),
+                        looked_up: Vec::new(),
+                    };
+                    p.file = Some(file);
+                    (Rc::from(p.text), info)
+                }
+            };
+            // Inner attributes parse alone but not after items.
+            if i > 0 && info.1.inner_attributes {
+                self.parts.insert(info.0, info.1);
+                return None;
+            }
+            used.insert(info.0, info.1);
+        }
+        let info = |p: &Part| &used[p.text];
+        let mut fn_names: Vec<String> = Vec::new();
+        let mut uses = Vec::new();
+        for p in &mut parts {
+            p.first_fn = fn_names.len();
+            fn_names.extend(info(p).fn_names.iter().cloned());
+            uses.extend(info(p).uses.iter().cloned());
+        }
+        let scope = rust_ir::FileScope::new(uses.iter().cloned(), &fn_names);
+        let marked =
+            frontend::wants_statements(content).then(|| frontend::rust::marked_lines(content));
+        let mut canonical_uses: Vec<(String, String)> = uses
+            .iter()
+            .cloned()
+            .collect::<HashMap<_, _>>()
+            .into_iter()
+            .collect();
+        canonical_uses.sort();
+        let settings = Settings {
+            filter: format!("{filter:?}"),
+            uses: canonical_uses,
+            statements: marked.is_some(),
+        };
+        if self.settings.as_ref() != Some(&settings) {
+            self.groups.clear();
+            self.settings = Some(settings);
+        }
+        // New parts' IR, which tells what they call.
+        for p in &mut parts {
+            if let Some(file) = &p.file {
+                p.flow = Some(lower_flow(file, p.span.start, &scope));
+                used.get_mut(p.text)?.looked_up = scope.take_looked_up();
+            }
+        }
+        let owner = |fid: usize| parts.partition_point(|p| p.first_fn <= fid) - 1;
+        let mut groups = UnionFind::new(parts.len());
+        for (i, p) in parts.iter().enumerate() {
+            for name in &used[p.text].looked_up {
+                if let Some(fid) = scope.function(name) {
+                    groups.union(i, owner(fid));
+                }
+            }
+        }
+        let mut members: HashMap<usize, Vec<usize>> = HashMap::new();
+        for i in 0..parts.len() {
+            members.entry(groups.find(i)).or_default().push(i);
+        }
+        let mut members: Vec<Vec<usize>> = members.into_values().collect();
+        members.sort();
+
+        let mut diagnostics = Vec::new();
+        let mut statements = Vec::new();
+        let mut kept_groups = HashMap::with_capacity(members.len());
+        let mut reuse = Reuse::default();
+        for group in members {
+            let key: GroupKey = group
+                .iter()
+                .map(|&i| {
+                    let p = &parts[i];
+                    let text = used.get_key_value(p.text).map(|(k, _)| k.clone())?;
+                    Some((text, relative_lines(marked.as_ref(), p)))
+                })
+                .collect::<Option<_>>()?;
+            let ranges: Vec<Span> = group.iter().map(|&i| parts[i].span).collect();
+            let result = match self.groups.remove(&key) {
+                Some(kept) => {
+                    reuse.kept += 1;
+                    kept
+                }
+                None => {
+                    reuse.linted += 1;
+                    let (d, s) = lint_group(source, filter, &mut parts, &group, &scope, &marked)?;
+                    GroupResult {
+                        ranges: ranges.clone(),
+                        diagnostics: d,
+                        statements: s,
+                    }
+                }
+            };
+            let moved = Relocation::new(&result.ranges, &ranges);
+            diagnostics.extend(result.diagnostics.iter().map(|d| moved.diagnostic(d)));
+            statements.extend(result.statements.iter().map(|&s| moved.span(s)));
+            kept_groups.insert(key, result);
+        }
+        // What this text does not use is dropped: the cache holds one text.
+        self.parts = used;
+        self.groups = kept_groups;
+        self.last = Some(reuse);
+        let lowered = frontend::Lowered {
+            analysed: true,
+            statements,
+            ..Default::default()
+        };
+        Some(crate::report(source, filter, diagnostics, lowered))
+    }
+}
+
+fn lower_flow(file: &syn::File, offset: usize, scope: &rust_ir::FileScope) -> Vec<ir::Function> {
+    let mut module = ir::Module::default();
+    rust_ir::lower_into(file, offset, scope, &mut module);
+    module.functions
+}
+
+/// The lines near `halfpixel` comments in a part, relative to its start.
+fn relative_lines(marked: Option<&BTreeSet<usize>>, p: &Part) -> Vec<usize> {
+    let Some(marked) = marked else {
+        return Vec::new();
+    };
+    let last = p.line + p.text.bytes().filter(|&b| b == b'\n').count() + 1;
+    marked
+        .range(p.line + 1..=last)
+        .map(|l| l - p.line)
+        .collect()
+}
+
+/// Lowers and lints the parts `group` (indexes into `parts`) as a module of
+/// their own; `None` when a call leaves the group (never, by construction).
+fn lint_group(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    parts: &mut [Part],
+    group: &[usize],
+    scope: &rust_ir::FileScope,
+    marked: &Option<BTreeSet<usize>>,
+) -> Option<(Vec<Diagnostic>, Vec<Span>)> {
+    let mut model = crate::model::Model::default();
+    let mut flow = ir::Module::default();
+    let mut statements = Vec::new();
+    let mut sub_ids = HashMap::new();
+    for &i in group {
+        let p = &mut parts[i];
+        if p.file.is_none() {
+            p.file = Some(syn::parse_str::<syn::File>(p.text).ok()?);
+        }
+        let file = p.file.as_ref()?;
+        if p.flow.is_none() {
+            p.flow = Some(lower_flow(file, p.span.start, scope));
+            scope.take_looked_up();
+        }
+        let (functions, spans) =
+            frontend::rust::lower_part(file, p.span.start, p.line, marked.as_ref());
+        model.functions.extend(functions);
+        statements.extend(spans);
+        for (j, f) in p.flow.as_ref()?.iter().enumerate() {
+            sub_ids.insert(p.first_fn + j, flow.functions.len());
+            flow.functions.push(f.clone());
+        }
+    }
+    for f in &mut flow.functions {
+        if let Some(parent) = &mut f.parent {
+            *parent = *sub_ids.get(parent)?;
+        }
+        for v in &mut f.values {
+            if let Op::Call(Callee::Local(id), _) = &mut v.op {
+                *id = *sub_ids.get(id)?;
+            }
+        }
+    }
+    let diagnostics = crate::diagnose(source, filter, &model, &flow);
+    Some((diagnostics, statements))
+}
+
+/// Where the spans of a kept group's parts are now.
+struct Relocation<'a> {
+    from: &'a [Span],
+    to: &'a [Span],
+}
+
+impl<'a> Relocation<'a> {
+    fn new(from: &'a [Span], to: &'a [Span]) -> Self {
+        Relocation { from, to }
+    }
+
+    fn span(&self, s: Span) -> Span {
+        let i = self
+            .from
+            .partition_point(|r| r.end < s.start)
+            .min(self.from.len() - 1);
+        let (from, to) = (self.from[i].start, self.to[i].start);
+        if from == to {
+            return s;
+        }
+        Span::new(s.start + to - from, s.end + to - from)
+    }
+
+    fn diagnostic(&self, d: &Diagnostic) -> Diagnostic {
+        let mut d = d.clone();
+        if self.from == self.to {
+            return d;
+        }
+        d.primary.span = self.span(d.primary.span);
+        for l in &mut d.secondary {
+            l.span = self.span(l.span);
+        }
+        if let Some(fix) = &mut d.fix {
+            for e in &mut fix.edits {
+                e.span = self.span(e.span);
+            }
+        }
+        d
+    }
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        UnionFind((0..n).collect())
+    }
+    fn find(&mut self, mut i: usize) -> usize {
+        while self.0[i] != i {
+            self.0[i] = self.0[self.0[i]];
+            i = self.0[i];
+        }
+        i
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (a, b) = (self.find(a), self.find(b));
+        if a != b {
+            self.0[a.max(b)] = a.min(b);
+        }
+    }
+}
+
+/// Cuts Rust text into runs of whole lines that each end with a top-level
+/// item: after a `;` or a closing `}` at nesting depth 0, at the end of its
+/// line when nothing but comments follows on it. A cut this scan gets wrong
+/// (it skips comments, strings, raw strings and char literals, but is no
+/// parser) leaves a part that does not parse alone, and the file is linted
+/// whole.
+pub fn split(text: &str) -> Vec<Span> {
+    let b = text.as_bytes();
+    let n = b.len();
+    let mut out = Vec::new();
+    let mut start = 0;
+    let mut depth = 0usize;
+    // The last token at depth 0 ended an item.
+    let mut ended = false;
+    let is_ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut i = 0;
+    while i < n {
+        let c = b[i];
+        match c {
+            b'\n' => {
+                if ended && depth == 0 {
+                    out.push(Span::new(start, i + 1));
+                    start = i + 1;
+                    ended = false;
+                }
+                i += 1;
+            }
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < n && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut level = 1;
+                i += 2;
+                while i < n && level > 0 {
+                    if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
+                        level += 1;
+                        i += 2;
+                    } else if b[i] == b'*' && b.get(i + 1) == Some(&b'/') {
+                        level -= 1;
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'"' => {
+                i = skip_quoted(b, i + 1);
+                ended = false;
+            }
+            b'r' | b'b' | b'c' if i == 0 || !is_ident(b[i - 1]) => {
+                let mut j = i + 1;
+                if c != b'r' && b.get(j) == Some(&b'r') {
+                    j += 1;
+                }
+                let raw = c == b'r' || j == i + 2;
+                let mut hashes = 0;
+                while raw && j < n && b[j] == b'#' {
+                    hashes += 1;
+                    j += 1;
+                }
+                if raw && b.get(j) == Some(&b'"') {
+                    i = skip_raw(b, j + 1, hashes);
+                } else {
+                    i += 1;
+                    while i < n && is_ident(b[i]) {
+                        i += 1;
+                    }
+                }
+                ended = false;
+            }
+            b'\'' => {
+                if b.get(i + 1) == Some(&b'\\') {
+                    // '\n', '\'', '\u{..}'
+                    let mut j = i + 3;
+                    while j < n && b[j] != b'\'' && b[j] != b'\n' {
+                        j += 1;
+                    }
+                    i = j + 1;
+                } else {
+                    let len = text[i + 1..].chars().next().map_or(1, char::len_utf8);
+                    if b.get(i + 1 + len) == Some(&b'\'') {
+                        i += 2 + len;
+                    } else {
+                        // A lifetime or label.
+                        i += 1;
+                    }
+                }
+                ended = false;
+            }
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                ended = false;
+                i += 1;
+            }
+            b')' | b']' | b'}' => {
+                depth = depth.saturating_sub(1);
+                ended = c == b'}' && depth == 0;
+                i += 1;
+            }
+            b';' => {
+                ended = depth == 0;
+                i += 1;
+            }
+            c if c.is_ascii_whitespace() => i += 1,
+            _ => {
+                ended = false;
+                i += 1;
+            }
+        }
+    }
+    if start < n || out.is_empty() {
+        out.push(Span::new(start, n));
+    }
+    out
+}
+
+/// After a `"`: the index after the closing quote.
+fn skip_quoted(b: &[u8], mut i: usize) -> usize {
+    while i < b.len() {
+        match b[i] {
+            b'\\' => i += 2,
+            b'"' => return i + 1,
+            _ => i += 1,
+        }
+    }
+    b.len()
+}
+
+/// After a raw string's opening quote: the index after its closing `"#…`.
+fn skip_raw(b: &[u8], mut i: usize, hashes: usize) -> usize {
+    while i < b.len() {
+        if b[i] == b'"'
+            && b[i + 1..]
+                .iter()
+                .take(hashes)
+                .filter(|&&h| h == b'#')
+                .count()
+                == hashes
+        {
+            return i + 1 + hashes;
+        }
+        i += 1;
+    }
+    b.len()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parts(text: &str) -> Vec<&str> {
+        split(text).iter().map(|s| &text[s.start..s.end]).collect()
+    }
+
+    #[test]
+    fn parts_end_with_items_at_line_ends() {
+        let text = "use a::b;\n\n/// doc\nfn f() {\n    let s = \"}\";\n}\nstruct S; struct T;\nfn g() { '}'; } // c\nconst C: S = S {};\n";
+        assert_eq!(
+            parts(text),
+            [
+                "use a::b;\n",
+                "\n/// doc\nfn f() {\n    let s = \"}\";\n}\n",
+                "struct S; struct T;\n",
+                "fn g() { '}'; } // c\n",
+                "const C: S = S {};\n",
+            ]
+        );
+        assert_eq!(parts("fn f() {}"), ["fn f() {}"]);
+        assert_eq!(parts(""), [""]);
+        assert_eq!(
+            parts(
+                "fn f<'a>(x: &'a str) { r#\"}\"#; '\\''; }\n/* a\n*/ fn g() {} /* b\n*/\nfn h() {}"
+            ),
+            [
+                "fn f<'a>(x: &'a str) { r#\"}\"#; '\\''; }\n",
+                "/* a\n*/ fn g() {} /* b\n*/\n",
+                "fn h() {}"
+            ]
+        );
+    }
+}
