@@ -95,6 +95,11 @@ fn median(v: &mut [Duration]) -> Duration {
     v[v.len() / 2]
 }
 
+/// The 90th percentile (nearest rank) of sorted times.
+fn p90(sorted: &[Duration]) -> Duration {
+    sorted[(sorted.len() * 9).div_ceil(10).saturating_sub(1)]
+}
+
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -127,8 +132,9 @@ fn proc_macro2_invalidate(language: Language) {
     }
 }
 
-/// Edits the literal `1.0` at `line`:`col` back and forth; returns the
-/// latency of each round and the findings published last.
+/// Edits the literal `1.0` at `line`:`col` to `1.25` and back, so every
+/// other edit moves the text after it; returns the latency of each round
+/// and the findings published last.
 fn server_rounds(
     c: &mut client::Client,
     uri: &str,
@@ -138,14 +144,16 @@ fn server_rounds(
 ) -> (Vec<Duration>, usize) {
     let mut times = Vec::new();
     let mut findings = 0;
+    let mut current = "1.0";
     for v in 2..rounds as i64 + 2 {
-        let literal = if v % 2 == 0 { "2.0" } else { "1.0" };
-        let range = json!({"start": {"line": line, "character": col}, "end": {"line": line, "character": col + 3}});
+        let literal = if v % 2 == 0 { "1.25" } else { "1.0" };
+        let range = json!({"start": {"line": line, "character": col}, "end": {"line": line, "character": col + current.len()}});
         let t = Instant::now();
         c.change_range(uri, v, range, literal);
         let d = c.diagnostics(uri, v);
         times.push(t.elapsed());
         findings = d.len();
+        current = literal;
     }
     (times, findings)
 }
@@ -159,7 +167,7 @@ fn main() {
     let mut c = client::Client::start(env!("CARGO_BIN_EXE_halfpixel"), dir.path());
     let _ = c.initialize(dir.path(), json!({}), Value::Null);
 
-    println!("halfpixel server: didChange -> publishDiagnostics, {rounds} rounds each, median (min..max)");
+    println!("halfpixel server: didChange -> publishDiagnostics, {rounds} rounds each, median, p90 (min..max)");
     for (name, language, text) in [
         ("big.rs", Language::Rust, rust_text(10_000)),
         ("big.wgsl", Language::Wgsl, wgsl_text(2_000)),
@@ -183,13 +191,15 @@ fn main() {
         let (lm, bm) = (median(&mut lsp), median(&mut bare));
         println!(
             "{name}: {lines} lines, {published} diagnostics published ({found} from the bare lint)\n  \
-             server   {:7.1} ms ({:.1}..{:.1})\n  \
-             bare lint {:6.1} ms ({:.1}..{:.1})\n  \
+             server   {:7.1} ms, p90 {:.1} ms ({:.1}..{:.1})\n  \
+             bare lint {:6.1} ms, p90 {:.1} ms ({:.1}..{:.1})\n  \
              ratio     {:6.2}x the bare lint; goal: under 50 ms",
             ms(lm),
+            ms(p90(&lsp)),
             ms(lsp_min),
             ms(lsp_max),
             ms(bm),
+            ms(p90(&bare)),
             ms(bare_min),
             ms(bare_max),
             lm.as_secs_f64() / bm.as_secs_f64(),
