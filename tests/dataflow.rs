@@ -517,3 +517,109 @@ fn cs(@builtin(global_invocation_id) gid: vec3<u32>) {
         "--+"
     );
 }
+
+#[test]
+fn centers_spelled_by_half_a_vector_are_centers() {
+    check(
+        "use glam::{vec2, UVec2, Vec2};
+pub fn f(img: &mut image::GrayImage) {
+    let (w, h) = img.dimensions();
+    let c = vec2(w as f32, h as f32) / 2.0;
+    for (x, y, p) in img.enumerate_pixels_mut() {
+        let d = Vec2::new(x as f32, y as f32).distance(c);
+        *p = image::Luma([d as u8]);
+    }
+}
+pub fn g(size: UVec2) -> Vec<f32> {
+    let c = size.as_vec2() / 2.0;
+    let mut out = Vec::new();
+    for y in 0..size.y {
+        for x in 0..size.x {
+            out.push((Vec2::new(x as f32, y as f32) - c).length());
+        }
+    }
+    out
+}",
+        &["6:index-as-position", "15:index-as-position"],
+    );
+}
+
+#[test]
+fn an_ellipse_test_divides_by_radii_not_by_the_extent() {
+    check(
+        "use glam::UVec2;
+pub fn f(size: UVec2, rx: f32, ry: f32) -> image::GrayImage {
+    let cx = size.x as f32 * 0.5;
+    let cy = size.y as f32 * 0.5;
+    image::ImageBuffer::from_fn(size.x, size.y, |x, y| {
+        let e = ((x as f32 - cx) / rx).powi(2) + ((y as f32 - cy) / ry).powi(2);
+        image::Luma([if e <= 1.0 { 255 } else { 0 }])
+    })
+}",
+        &["6:index-as-position", "6:index-as-position"],
+    );
+    // Over the extent itself: a normalized mapping.
+    check(
+        "pub fn f(img: &mut image::GrayImage) {
+    let w = img.width();
+    for (x, _y, p) in img.enumerate_pixels_mut() {
+        let u = (x as f32 - w as f32 / 2.0) / w as f32;
+        *p = image::Luma([(u * 255.0) as u8]);
+    }
+}",
+        &[],
+    );
+}
+
+/// The fix each finding offers, as `line:message`.
+fn fixes(text: &str) -> Vec<String> {
+    let source = SourceFile::new("probe.rs", Language::Rust, text);
+    let report = lint(&source, &RuleFilter::default());
+    report
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let fix = d.fix.as_ref().map_or("none", |f| f.message.as_str());
+            format!("{}:{fix}", source.line_col(d.primary.span.start).line)
+        })
+        .collect()
+}
+
+const ROTATE: &str = "pub fn f(src: &image::GrayImage, angle: f32) -> image::GrayImage {
+    let (w, h) = src.dimensions();
+    let (cx, cy) = (w as f32 / 2.0, h as f32 / 2.0);
+    let (s, c) = angle.sin_cos();
+    let mut out = image::GrayImage::new(w, h);
+    for (x, y, p) in out.enumerate_pixels_mut() {
+        let dx = x as f32 - cx;
+        let sx = (dx * c + cx).READ_X;
+        let sy = (dx * s + cy).READ_Y;
+        *p = *src.get_pixel(sx as u32, sy as u32);
+    }
+    out
+}";
+
+#[test]
+fn a_rotation_read_back_with_integer_centers_moves_the_center() {
+    let half = "7:add the half-pixel offset";
+    let center = "7:move the center to (extent - 1) / 2, where integer pixel centers put it";
+    let probe = |x: &str, y: &str| fixes(&ROTATE.replace("READ_X", x).replace("READ_Y", y));
+    assert_eq!(probe("round()", "round()"), [center]);
+    assert_eq!(probe("floor()", "floor()"), [half]);
+    // The reads disagree: nothing proves integer centers.
+    assert_eq!(probe("round()", "floor()"), [half]);
+    // Rounding a distance is no read-back of a position.
+    assert_eq!(
+        fixes(
+            "pub fn f(img: &mut image::GrayImage) {
+    let (w, h) = img.dimensions();
+    let c = glam::vec2(w as f32, h as f32) / 2.0;
+    for (x, y, p) in img.enumerate_pixels_mut() {
+        let d = (glam::vec2(x as f32, y as f32) - c).length().round();
+        *p = image::Luma([d as u8]);
+    }
+}"
+        ),
+        ["5:add the half-pixel offset"]
+    );
+}

@@ -771,10 +771,7 @@ impl Analyzer<'_> {
             }
             BinOp::Div => {
                 if cb == Some(2.0) && !matches!(fa, Fact::Index(_)) {
-                    return Fact::Center {
-                        extent: self.keys[a],
-                        span: self.span(v),
-                    };
+                    return self.center(v, a);
                 }
                 if let Fact::Index(i) = &fa {
                     let b_key = self.keys[b];
@@ -825,10 +822,7 @@ impl Analyzer<'_> {
             }
             BinOp::Mul => {
                 if cb == Some(0.5) && !matches!(fa, Fact::Index(_)) {
-                    return Fact::Center {
-                        extent: self.keys[a],
-                        span: self.span(v),
-                    };
+                    return self.center(v, a);
                 }
                 for (x, y, fx, fy) in [(a, b, &fa, &fb), (b, a, &fb, &fa)] {
                     if let (Fact::Index(i), Fact::PerExtent { extent, span }) = (fx, fy) {
@@ -879,6 +873,39 @@ impl Analyzer<'_> {
                 Fact::Unknown
             }
             _ => Fact::Unknown,
+        }
+    }
+
+    /// `v = e / 2`: the center of extent `e`, by component when `e` is a
+    /// vector.
+    fn center(&mut self, v: ValueId, e: ValueId) -> Fact {
+        let built = strip_use(self.f, e);
+        let parts = match self.op(built).clone() {
+            Op::Construct(args) => args.iter().map(|a| self.keys[*a]).collect(),
+            Op::Call(callee, args)
+                if matches!(&callee, Callee::Path(p) if api::path_effect(p) == Some(Effect::VectorNew))
+                    && args.len() >= 2 =>
+            {
+                args.iter().map(|a| self.keys[*a]).collect()
+            }
+            _ => {
+                let width = self.f.values[e].ty.width;
+                let k = self.keys[e];
+                ["x", "y", "z", "w"]
+                    .iter()
+                    .take(if width >= 2 { width as usize } else { 0 })
+                    .map(|axis| self.interner.key(KeyNode::Field(k, axis.to_string())))
+                    .collect()
+            }
+        };
+        Fact::Center {
+            extent: self.keys[e],
+            span: self.span(v),
+            parts,
+            // Only where the operand is spelled inside `E / 2` (not a WGSL
+            // `let` shared with other uses).
+            halved: (self.f.values[e].ty.is_float() && self.span(v).contains(self.span(e)))
+                .then(|| self.span(e)),
         }
     }
 

@@ -99,6 +99,12 @@ pub enum Fact {
     Center {
         extent: Key,
         span: Span,
+        /// The extents of its components when E is a vector
+        /// (`vec2(w, h) / 2.0`, `size.as_vec2() * 0.5`).
+        parts: Vec<Key>,
+        /// The halved operand, when it is a float (where a fix moves the
+        /// center to `(E - 1) / 2`).
+        halved: Option<Span>,
     },
     /// A uniform random sample in `[lo, hi)`.
     Random {

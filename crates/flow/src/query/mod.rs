@@ -19,6 +19,9 @@ pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
 pub enum FixPlan {
     /// `e` → `(e + 0.5)`.
     AddHalf { target: Span },
+    /// `E / 2` → `(E - 1) / 2` for each halved float extent `E`: the
+    /// center of an extent where the code puts pixel centers on integers.
+    MoveCenterToIntegerCenters { extents: Vec<Span> },
 }
 
 #[derive(Clone, Debug, PartialEq)]

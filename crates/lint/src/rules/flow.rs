@@ -18,6 +18,25 @@ pub fn spell(plan: &FixPlan) -> (String, Vec<Edit>) {
             "add the half-pixel offset".to_string(),
             super::wrap_plus_half(span(*target)),
         ),
+        FixPlan::MoveCenterToIntegerCenters { extents } => (
+            "move the center to (extent - 1) / 2, where integer pixel centers put it".to_string(),
+            extents
+                .iter()
+                .flat_map(|e| {
+                    let e = span(*e);
+                    [
+                        Edit {
+                            span: Span::new(e.start, e.start),
+                            replacement: "(".into(),
+                        },
+                        Edit {
+                            span: Span::new(e.end, e.end),
+                            replacement: " - 1.0)".into(),
+                        },
+                    ]
+                })
+                .collect(),
+        ),
     }
 }
 
