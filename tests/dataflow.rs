@@ -623,3 +623,37 @@ fn a_rotation_read_back_with_integer_centers_moves_the_center() {
         ["5:add the half-pixel offset"]
     );
 }
+
+#[test]
+fn a_corner_use_is_inconsistent_only_in_a_branch_exclusive_of_the_centered_one() {
+    let probe = |body: &str| {
+        findings(
+            Language::Rust,
+            &format!(
+                "pub fn f(img: &mut image::GrayImage, origin: glam::Vec2, fine: bool) {{
+    for (x, y, p) in img.enumerate_pixels_mut() {{
+        let pos = glam::Vec2::new(x as f32, y as f32);
+        {body}
+        *p = image::Luma([t as u8]);
+    }}
+}}"
+            ),
+        )
+    };
+    assert_eq!(
+        probe("let t = if fine { (pos + 0.5).length() } else { (pos - origin).length() };"),
+        ["4:index-as-position"]
+    );
+    // After the join, both paths reach the corner use: no branch of its own.
+    assert_eq!(
+        probe(
+            "let mut t = 0.0; if fine { t = (pos + 0.5).length(); } t += (pos - origin).length();"
+        ),
+        Vec::<String>::new()
+    );
+    // The same path takes both uses, one after the other.
+    assert_eq!(
+        probe("let t = (pos - origin).length(); if fine { return; } let _c = pos + 0.5;"),
+        Vec::<String>::new()
+    );
+}

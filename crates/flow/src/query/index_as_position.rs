@@ -41,6 +41,7 @@ pub fn index_as_position(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                 }
             }
         }
+        out.extend(q.uncentered_siblings());
     }
     out
 }
@@ -345,5 +346,248 @@ impl Q<'_> {
                 .any(|a| self.extent_derived(*a, extents, depth + 1)),
             _ => false,
         }
+    }
+}
+
+impl Q<'_> {
+    /// Uses of one float pixel position (the same value) without the half
+    /// offset, in a branch where another branch adds `+ 0.5` to it before
+    /// using it as a position: the code's own convention is pixel centers.
+    fn uncentered_siblings(&self) -> Vec<Finding> {
+        let mut out = Vec::new();
+        for (v, val) in self.f.values.iter().enumerate() {
+            if matches!(val.op, Op::Use(_)) || !val.ty.is_float() {
+                continue;
+            }
+            let Some(index) = self.pixel_position(v) else {
+                continue;
+            };
+            let sites = self.use_sites(v);
+            let centered: Vec<ValueId> = sites
+                .iter()
+                .filter(|&&(u, w)| self.centers(u, w))
+                .map(|&(u, _)| u)
+                .collect();
+            if centered.is_empty() {
+                continue;
+            }
+            for &(u, w) in &sites {
+                if !self.used_as_position(u, w, v) {
+                    continue;
+                }
+                let block = self.f.values[u].block;
+                let def = self.f.values[v].block;
+                let Some(&sibling) = centered.iter().find(|&&c| {
+                    let other = self.f.values[c].block;
+                    !self.reaches(other, block, def) && !self.reaches(block, other, def)
+                }) else {
+                    continue;
+                };
+                let name = self.name_of(v, 0).unwrap_or_else(|| self.name(&index));
+                let own_span = matches!(self.op(w), Op::Use(_));
+                let mut labels = self.labels(&index);
+                labels.push(Evidence {
+                    span: self.f.values[sibling].span,
+                    message: format!("another branch uses `{name}` at the pixel center here"),
+                });
+                out.push(Finding {
+                    rule: "index-as-position",
+                    message: format!(
+                        "pixel index `{name}` is used as a position without the half-pixel offset its other uses add"
+                    ),
+                    primary: self.f.values[if own_span { w } else { u }].span,
+                    primary_label: "used here as the pixel's corner".to_string(),
+                    labels,
+                    notes: vec![
+                        "the same position is offset by 0.5 to the pixel center in another branch: here it is half a pixel off that convention".to_string(),
+                    ],
+                    fix: own_span.then(|| FixPlan::AddHalf {
+                        target: self.f.values[w].span,
+                    }),
+                    fix_is_safe: false,
+                });
+            }
+        }
+        out
+    }
+
+    /// `v` is a float pixel position: an index the code proves addresses
+    /// pixels, converted to float, perhaps scaled by an integer stride per
+    /// component (`vec2<f32>(f32(gid.x * 4u), f32(gid.y))`).
+    fn pixel_position(&self, v: ValueId) -> Option<Index> {
+        let parts: Vec<ValueId> = match self.op(v) {
+            Op::Construct(parts) => parts.clone(),
+            Op::Call(_, parts) if self.effect(v) == Some(Effect::VectorNew) => parts.clone(),
+            _ => vec![v],
+        };
+        let mut first = None;
+        for p in parts {
+            let i = self.strided_pixel_index(p, 0)?;
+            first.get_or_insert(i);
+        }
+        first
+    }
+
+    fn strided_pixel_index(&self, v: ValueId, depth: usize) -> Option<Index> {
+        if depth > 6 {
+            return None;
+        }
+        match &self.facts.facts[v] {
+            Fact::Index(i) if i.offset == Offset::Exact(0.0) && self.pixel_or_named(i) => {
+                return Some(i.clone())
+            }
+            Fact::Tuple(parts) if !parts.is_empty() => {
+                let mut first = None;
+                for p in parts {
+                    match p {
+                        Fact::Index(i)
+                            if i.offset == Offset::Exact(0.0) && self.pixel_or_named(i) =>
+                        {
+                            first.get_or_insert(i.clone());
+                        }
+                        _ => return None,
+                    }
+                }
+                return first;
+            }
+            _ => {}
+        }
+        match self.op(v) {
+            Op::Cast(x) | Op::Use(x) => self.strided_pixel_index(*x, depth + 1),
+            Op::Call(_, args) if self.effect(v) == Some(Effect::Convert) && args.len() == 1 => {
+                self.strided_pixel_index(args[0], depth + 1)
+            }
+            Op::Binary(BinOp::Mul, a, b) => {
+                let stride = |c: ValueId| {
+                    self.const_value(c)
+                        .is_some_and(|k| k >= 1.0 && k.fract() == 0.0)
+                };
+                if stride(*b) && !self.f.values[v].ty.is_float() {
+                    self.strided_pixel_index(*a, depth + 1)
+                } else if stride(*a) && !self.f.values[v].ty.is_float() {
+                    self.strided_pixel_index(*b, depth + 1)
+                } else {
+                    None
+                }
+            }
+            _ => None,
+        }
+    }
+
+    /// The code proves `i` addresses pixels, or it is named like a pixel
+    /// coordinate (the fix is never safe here).
+    fn pixel_or_named(&self, i: &Index) -> bool {
+        self.is_pixel(i) || names::is_pixel_index_name(&self.name(i))
+    }
+
+    /// The values that use `v` or a read of it, each with the operand
+    /// (`v` or the read).
+    fn use_sites(&self, v: ValueId) -> Vec<(ValueId, ValueId)> {
+        let mut out = Vec::new();
+        let mut stack = vec![v];
+        while let Some(w) = stack.pop() {
+            for &u in &self.facts.users[w] {
+                if matches!(self.op(u), Op::Use(_)) {
+                    stack.push(u);
+                } else {
+                    out.push((u, w));
+                }
+            }
+        }
+        out
+    }
+
+    /// `u` is `w + 0.5`, used as a float.
+    fn centers(&self, u: ValueId, w: ValueId) -> bool {
+        let Op::Binary(BinOp::Add, a, b) = self.op(u) else {
+            return false;
+        };
+        let other = if *a == w { *b } else { *a };
+        self.const_value(other) == Some(0.5) && self.f.values[u].ty.is_float()
+    }
+
+    /// `u` uses `w` (the position `v`, or a read of it) as a point of
+    /// continuous space: moved by or measured against a value that is not
+    /// a pixel index (whose half would cancel) nor a constant offset to a
+    /// neighbour, transformed by a non-constant factor, dotted, measured,
+    /// or passed to a function of the file.
+    fn used_as_position(&self, u: ValueId, w: ValueId, v: ValueId) -> bool {
+        let plain_other = |o: ValueId| {
+            !self.const_of(o)
+                && self.const_value(o).is_none()
+                && !self.vector_constant(o)
+                && !self.integer_valued(o, 0)
+                && self.pixel_position(o).is_none()
+                && !self.derived_from(o, v, 0)
+                && !self.is_center(o)
+                && !matches!(self.facts.facts[o], Fact::Index(_) | Fact::PerExtent { .. })
+        };
+        match self.op(u) {
+            Op::Binary(BinOp::Add | BinOp::Sub | BinOp::Mul, a, b) => {
+                let other = if *a == w { *b } else { *a };
+                self.f.values[u].ty.is_float()
+                    && plain_other(other)
+                    && !self.extent_derived(other, &[], 0)
+            }
+            Op::Call(Callee::Local(_), _) => true,
+            Op::Call(_, args) => {
+                matches!(self.effect(u), Some(Effect::Dot | Effect::Distance))
+                    && args.iter().filter(|&&x| x != w).all(|&x| plain_other(x))
+            }
+            _ => false,
+        }
+    }
+
+    /// A library's constant vector (`Vec2::ONE`, `IVec2::X`).
+    fn vector_constant(&self, v: ValueId) -> bool {
+        match self.op(v) {
+            Op::Use(x) => self.vector_constant(*x),
+            Op::Global(g) => matches!(
+                g.rsplit("::").next(),
+                Some("ONE" | "ZERO" | "X" | "Y" | "Z" | "NEG_ONE" | "NEG_X" | "NEG_Y")
+            ),
+            _ => false,
+        }
+    }
+
+    /// A float conversion of integers (or a vector of them): another grid
+    /// point, whose half would cancel in a difference.
+    fn integer_valued(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 4 {
+            return false;
+        }
+        match self.op(v) {
+            Op::Use(x) => self.integer_valued(*x, depth + 1),
+            Op::Cast(x) => !self.f.values[*x].ty.is_float() || self.integer_valued(*x, depth + 1),
+            Op::Call(_, args) if self.effect(v) == Some(Effect::Convert) && args.len() == 1 => {
+                self.f.values[args[0]].ty.is_int()
+            }
+            Op::Construct(parts) | Op::Call(_, parts)
+                if !parts.is_empty()
+                    && (matches!(self.op(v), Op::Construct(_))
+                        || self.effect(v) == Some(Effect::VectorNew)) =>
+            {
+                parts.iter().all(|p| self.integer_valued(*p, depth + 1))
+            }
+            _ => false,
+        }
+    }
+
+    /// Control can go from block `from` to block `to` without passing
+    /// `def` again (one iteration of a loop that redefines the value).
+    fn reaches(&self, from: BlockId, to: BlockId, def: BlockId) -> bool {
+        let mut seen = vec![false; self.f.blocks.len()];
+        let mut stack = vec![from];
+        while let Some(b) = stack.pop() {
+            if b == to {
+                return true;
+            }
+            if seen[b] || (b == def && b != from) {
+                continue;
+            }
+            seen[b] = true;
+            stack.extend(self.f.blocks[b].terminator.successors());
+        }
+        false
     }
 }
