@@ -90,6 +90,22 @@ impl FunctionFacts {
     fn bound_of(&self, key: Key, block: BlockId) -> Option<&Bound> {
         bound_in(&self.bounds, &self.idom, key, block)
     }
+
+    /// Every `b` such that a branch dominating `block` establishes
+    /// `key < b` there: the values of the bounds.
+    pub fn bounds_at(&self, key: Key, mut block: BlockId) -> Vec<ValueId> {
+        let mut out = Vec::new();
+        for _ in 0..10_000 {
+            if let Some(bs) = self.bounds.get(&block) {
+                out.extend(bs.iter().filter(|b| b.value == key).map(|b| b.bound_value));
+            }
+            if self.idom[block] == block {
+                break;
+            }
+            block = self.idom[block];
+        }
+        out
+    }
 }
 
 /// The bound a branch dominating `block` tested `key` against, walking the
@@ -384,6 +400,13 @@ impl Analyzer<'_> {
         &self.f.values[v].op
     }
 
+    /// A local read where nothing was stored to it: only on a path from a
+    /// block control never reaches (code after a `return`), so a phi
+    /// is the value its other inputs agree on.
+    fn undefined(&self, v: ValueId) -> bool {
+        matches!(self.op(v), Op::Undef)
+    }
+
     fn const_of(&self, v: ValueId) -> Option<f64> {
         match self.op(v) {
             Op::Use(x) => self.const_of(*x),
@@ -477,7 +500,10 @@ impl Analyzer<'_> {
             },
             Op::Binary(op, a, b) => KeyNode::Binary(op, self.keys[a], self.keys[b]),
             Op::Phi(ins) => {
-                let mut ks = ins.iter().map(|(_, x)| *x).filter(|x| *x != v);
+                let mut ks = ins
+                    .iter()
+                    .map(|(_, x)| *x)
+                    .filter(|x| *x != v && !self.undefined(*x));
                 let first = ks.next();
                 match first {
                     Some(x0) if x0 < v && ks.all(|x| x < v && self.keys[x] == self.keys[x0]) => {
@@ -947,7 +973,9 @@ impl Analyzer<'_> {
                 }
             }
         }
-        let mut facts = ins.iter().filter(|(_, x)| *x != v && *x < self.facts.len());
+        let mut facts = ins
+            .iter()
+            .filter(|(_, x)| *x != v && *x < self.facts.len() && !self.undefined(*x));
         let Some((_, first)) = facts.next() else {
             return Fact::Unknown;
         };
@@ -1174,6 +1202,27 @@ impl Analyzer<'_> {
             Op::Binary(BinOp::Or, l, r) if !holds => {
                 self.conditions(*l, false, out, depth + 1);
                 self.conditions(*r, false, out, depth + 1);
+            }
+            // `any(p >= dims)` is false: every component is below.
+            Op::Call(Callee::Path(p), args)
+                if args.len() == 1 && ((p == "any" && !holds) || (p == "all" && holds)) =>
+            {
+                self.conditions(args[0], holds, out, depth + 1);
+            }
+            // `(lo..hi).contains(&u)`: `u < hi`.
+            Op::Call(Callee::Method(m), args) if m == "contains" && args.len() == 2 && holds => {
+                if let Op::Range {
+                    end: Some(end),
+                    inclusive: false,
+                    ..
+                } = self.op(strip_use(self.f, args[0]))
+                {
+                    out.push(Bound {
+                        value: self.keys[args[1]],
+                        bound: self.keys[*end],
+                        bound_value: *end,
+                    });
+                }
             }
             Op::Binary(op, l, r) if op.is_comparison() => {
                 let op = if holds { *op } else { op.negated() };
