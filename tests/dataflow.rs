@@ -657,3 +657,80 @@ fn a_corner_use_is_inconsistent_only_in_a_branch_exclusive_of_the_centered_one()
         Vec::<String>::new()
     );
 }
+
+#[test]
+fn a_test_below_one_bounds_the_texel_only_where_it_dominates() {
+    // Returned early: every later read of `u` is the same value, below 1.0.
+    let early = "pub fn f(tex: &[u32], width: usize, u: f32) -> Option<u32> {
+    if u >= 1.0 {
+        return None;
+    }
+    Some(tex[(u * width as f32) as usize])
+}
+";
+    assert_eq!(findings(Language::Rust, early), Vec::<String>::new());
+    // The test guards another statement, not the lookup.
+    let branch = "pub fn f(tex: &[u32], width: usize, u: f32) -> u32 {
+    let mut c = 0;
+    if u < 1.0 {
+        c += 1;
+    }
+    c + tex[(u * width as f32) as usize]
+}
+";
+    assert_eq!(
+        findings(Language::Rust, branch),
+        ["6:unclamped-texel-index"]
+    );
+    // Inside the branch where it holds.
+    let inside = "pub fn f(tex: &[u32], width: usize, u: f32) -> u32 {
+    if u < 1.0 { tex[(u * width as f32) as usize] } else { 0 }
+}
+";
+    assert_eq!(findings(Language::Rust, inside), Vec::<String>::new());
+}
+
+#[test]
+fn a_guard_on_every_component_bounds_a_vector_texel() {
+    let guarded = "@group(0) @binding(0) var src: texture_2d<f32>;
+@group(0) @binding(1) var<storage, read> points: array<vec2<f32>>;
+@group(0) @binding(2) var<storage, read_write> out: array<vec4<f32>>;
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let dims = textureDimensions(src);
+    let uv = points[gid.x];
+    let texel = vec2<u32>(uv * vec2<f32>(dims));
+    if any(texel >= dims) {
+        return;
+    }
+    out[gid.x] = textureLoad(src, texel, 0);
+}
+";
+    assert_eq!(findings(Language::Wgsl, guarded), Vec::<String>::new());
+    // `all` is false when one component is past the end: no bound.
+    let all = guarded.replace("any(texel >= dims)", "all(texel >= dims)");
+    assert_eq!(findings(Language::Wgsl, &all), ["8:unclamped-texel-index"]);
+}
+
+#[test]
+fn rounding_a_mapping_without_its_half_offers_no_fix_that_keeps_it_wrong() {
+    let text = "pub fn resize(src: &image::GrayImage, dst: &mut image::GrayImage) {
+    let scale = src.width() as f32 / dst.width() as f32;
+    for (x, y, p) in dst.enumerate_pixels_mut() {
+        let sx = (x as f32 * scale + 0.5) as u32;
+        let cx = ((x as f32 + 0.5) * scale) as u32;
+        *p = *src.get_pixel(sx.min(src.width() - 1), cx.min(y));
+    }
+}
+";
+    let source = SourceFile::new("probe.rs", Language::Rust, text);
+    let report = lint(&source, &RuleFilter::default());
+    let rounded: Vec<_> = report
+        .diagnostics
+        .iter()
+        .filter(|d| d.rule == "round-to-pixel")
+        .collect();
+    assert_eq!(rounded.len(), 1, "{:?}", report.diagnostics);
+    assert_eq!(source.line_col(rounded[0].primary.span.start).line, 4);
+    assert!(rounded[0].fix.is_none(), "{:?}", rounded[0].fix);
+}

@@ -1,6 +1,8 @@
 // Texel indices from continuous pixel coordinates, rounded instead of
 // floored: a point-sampled UV, a nearest-neighbour resize by a scale, and
-// `+ 0.5` before the conversion (the same round in disguise).
+// `+ 0.5` before the conversion (the same round in disguise). The resizes
+// map the invocation id without its half offset: flooring, or dropping the
+// `+ 0.5`, would leave them half a pixel off, so they get no fix.
 @group(0) @binding(0) var src: texture_2d<f32>;
 @group(0) @binding(1) var dst: texture_storage_2d<rgba8unorm, write>;
 

@@ -64,6 +64,35 @@ pub fn is_extent_name(name: &str) -> bool {
         .any(|w| EXTENT_WORDS.contains(&w.as_str()))
 }
 
+/// `u`, `v`, `uv.x`, `tex_coords`, `in.uv`: named like a texture
+/// coordinate in [0, 1] (the last segment of a path counts).
+pub fn is_unit_coordinate_name(name: &str) -> bool {
+    let last = name.rsplit(['.', ':']).next().unwrap_or(name);
+    let ws = words(last);
+    let coordish =
+        |w: &String| matches!(w.as_str(), "uv" | "uvs" | "texcoord" | "texcoords" | "tc");
+    matches!(
+        ws.last().map(String::as_str),
+        Some("u" | "v" | "uv" | "tu" | "tv" | "s" | "t" | "texcoord")
+    ) || ws.iter().any(coordish)
+        || (ws.iter().any(|w| w == "tex" || w == "texture")
+            && ws.iter().any(|w| w == "coord" || w == "coords"))
+}
+
+/// `scale`, `inv_scale`, `scale_x`, `x_ratio`: named like a scale between
+/// two pixel grids, not a zoom of a size (`dpi_scale`, `scale_factor`,
+/// `ui_scale`).
+pub fn is_grid_scale_name(name: &str) -> bool {
+    let ws = words(name);
+    ws.iter().any(|w| matches!(w.as_str(), "scale" | "ratio"))
+        && !ws.iter().any(|w| {
+            matches!(
+                w.as_str(),
+                "dpi" | "ui" | "font" | "text" | "zoom" | "window" | "display" | "factor"
+            )
+        })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -76,5 +105,10 @@ mod tests {
         assert!(is_extent_name("imageWidth"));
         assert!(is_extent_name("dst_w"));
         assert!(!is_extent_name("count"));
+        assert!(is_unit_coordinate_name("in.tex_coords"));
+        assert!(is_unit_coordinate_name("sample_uv"));
+        assert!(!is_unit_coordinate_name("position"));
+        assert!(is_grid_scale_name("inv_scale"));
+        assert!(!is_grid_scale_name("scale_factor"));
     }
 }

@@ -10,9 +10,14 @@ use crate::names;
 
 mod index_as_position;
 mod missing_half_offset;
+mod round_to_pixel;
+mod texels;
+mod unclamped_texel_index;
 
 pub use index_as_position::index_as_position;
 pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
+pub use round_to_pixel::round_to_pixel;
+pub use unclamped_texel_index::unclamped_texel_index;
 
 /// A change a fix makes, independent of the language it is spelled in.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,6 +27,26 @@ pub enum FixPlan {
     /// `E / 2` → `(E - 1) / 2` for each halved float extent `E`: the
     /// center of an extent where the code puts pixel centers on integers.
     MoveCenterToIntegerCenters { extents: Vec<Span> },
+    /// `round` → `floor` in the call `call`; the word is the first
+    /// `round` after `after` (a method's receiver) or in the call.
+    RoundToFloor { call: Span, after: Option<usize> },
+    /// `p + 0.5` (`sum`) → `p` (`keep`); before a truncation to a signed
+    /// integer, `floor(p)` (truncation is not floor below zero).
+    DropHalf { sum: Span, keep: Span, signed: bool },
+    /// `i` → `min(i, E - 1)`, in the type of the conversion `target` that
+    /// made the index.
+    ClampToLast {
+        target: Span,
+        /// The extent, before its conversion to float (a WGSL `let` is
+        /// its initializer: then not inside `scaled_extent`).
+        extent: Span,
+        /// The extent converted to float, as the product reads it.
+        scaled_extent: Span,
+        /// The extent is a parameter declared here with a type.
+        declared: Option<Span>,
+        /// The conversion is a method (`.as_uvec2()`).
+        method: bool,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -129,7 +154,9 @@ impl Q<'_> {
         let base = |mut v: ValueId| {
             for _ in 0..4 {
                 match self.op(v) {
-                    Op::Cast(x) | Op::Field(x, _) | Op::Unary(UnOp::Deref, x) => v = *x,
+                    Op::Cast(x) | Op::Field(x, _) | Op::Unary(UnOp::Deref, x) | Op::Use(x) => {
+                        v = *x
+                    }
                     _ => break,
                 }
             }

@@ -39,6 +39,19 @@ impl<'a> Context<'a> {
     pub fn functions(&self) -> impl Iterator<Item = &'a Function> {
         self.model.functions.iter()
     }
+
+    /// The language of the code at `span`: WGSL embedded in a Rust file
+    /// is WGSL.
+    pub fn language_at(&self, span: crate::source::Span) -> crate::source::Language {
+        self.functions()
+            .find(|f| {
+                f.language != self.source.language
+                    && f.exprs
+                        .iter()
+                        .any(|e| e.span.start <= span.start && span.end <= e.span.end)
+            })
+            .map_or(self.source.language, |f| f.language)
+    }
 }
 
 /// Which kind of fix a rule offers.

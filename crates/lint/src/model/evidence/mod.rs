@@ -15,7 +15,6 @@ mod tables;
 pub use mapping::Mapping;
 pub use names::*;
 pub use random::{RandomSample, Term};
-pub use sampling::{IndexUse, NormCoord};
 
 use super::{BinOp, Binding, BindingId, Builtin, ExprId, ExprKind, Function, Origin};
 use crate::diagnostic::Label;
@@ -111,8 +110,6 @@ struct Facts {
     sign_tested: std::collections::HashMap<BindingId, usize>,
     /// Keys `E` of every `(E + 1)` row stride inside a subscript.
     strides: std::collections::HashSet<String>,
-    /// Keys of the values the code tells apart from 1.0 (`u >= 1.0`).
-    below_one: std::collections::HashSet<String>,
 }
 
 const MAX_DEPTH: usize = 8;
@@ -171,9 +168,6 @@ impl<'a> Analysis<'a> {
                 }
                 if let Some(key) = self.row_stride(id) {
                     facts.strides.insert(key);
-                }
-                if let Some(key) = self.one_test(id) {
-                    facts.below_one.insert(key);
                 }
             }
             facts
@@ -916,12 +910,6 @@ impl<'a> Analysis<'a> {
         Some((mirrored, *r, self.literal(*l)?))
     }
 
-    /// Does the code tell the value `id` apart from 1.0 (`u >= 1.0`,
-    /// `u < 1.0`, `(0.0..1.0).contains(&u)`; `u > 1.0` lets 1.0 through)?
-    pub fn tested_below_one(&self, id: ExprId) -> bool {
-        self.facts().below_one.contains(&self.identity_key(id))
-    }
-
     /// [`Self::key`], but a local is known by its declaration, not its
     /// name: a test of one `u` says nothing of another `u`.
     pub fn identity_key(&self, id: ExprId) -> String {
@@ -929,29 +917,6 @@ impl<'a> Analysis<'a> {
             ExprKind::Var(b) => format!("#{b}"),
             _ => self.key(id),
         }
-    }
-
-    /// The key of the value `id` tests against 1.0, if it is such a test.
-    fn one_test(&self, id: ExprId) -> Option<String> {
-        if let Some((range, value)) = self.range_contains(id) {
-            return match self.kind(range) {
-                ExprKind::Range {
-                    inclusive: false,
-                    end: Some(hi),
-                    ..
-                } if self.literal(*hi).is_some_and(|v| (0.99..=1.0).contains(&v)) => {
-                    Some(self.identity_key(value))
-                }
-                _ => None,
-            };
-        }
-        // The threshold must part 1.0 from the values just below it.
-        let (op, value, c) = self.literal_comparison(id)?;
-        let parts = match op {
-            BinOp::Ge | BinOp::Lt => (0.99..=1.0).contains(&c),
-            _ => (0.99..1.0).contains(&c),
-        };
-        parts.then(|| self.identity_key(value))
     }
 
     /// `b`, `b.x`, `&b`, `b as f64`: the binding a test reads.

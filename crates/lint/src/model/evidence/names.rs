@@ -298,15 +298,6 @@ pub(super) fn same_last_word(a: &str, b: &str) -> bool {
     }
 }
 
-/// Names of normalized texture coordinates: `u`, `v`, `uv`, `tex_u`, `s`, `t`.
-pub fn is_norm_name(name: &str) -> bool {
-    let ws = words(name);
-    matches!(
-        ws.last().map(|s| s.as_str()),
-        Some("u" | "v" | "uv" | "tu" | "tv" | "s" | "t" | "texcoord")
-    )
-}
-
 /// Names of tile/cell/chunk sizes: `TILE_SIZE`, `cell_size`, `chunk_width`,
 /// `grid_spacing`, `self.tile_w`.
 pub fn is_tile_size_name(name: &str) -> bool {
@@ -334,16 +325,4 @@ pub fn is_tile_size_name(name: &str) -> bool {
             | "length"
     );
     (sizeish && ws[..ws.len() - 1].iter().any(tileish)) || (ws.len() == 1 && tileish(last))
-}
-
-/// Names of texture-coordinate vectors: `uv`, `tex_coords`, `texcoord`, `st`.
-pub fn is_uv_name(name: &str) -> bool {
-    let ws = words(name);
-    ws.iter().any(|w| {
-        matches!(
-            w.as_str(),
-            "uv" | "uvs" | "texcoord" | "texcoords" | "st" | "tc"
-        )
-    }) || (ws.iter().any(|w| w == "tex" || w == "texture")
-        && ws.iter().any(|w| w == "coord" || w == "coords"))
 }
