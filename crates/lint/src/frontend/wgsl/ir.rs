@@ -1507,8 +1507,9 @@ impl<'a> Lowerer<'a> {
 }
 
 /// The IR type and shape of every expression: from the validator's
-/// `info`, or from naga's typifier when validation failed (it stops at the
-/// first expression it cannot type; what follows stays unknown).
+/// `info`, or from naga's type resolution when validation failed: an
+/// expression it cannot type, and every expression typed from it, stays
+/// unknown.
 pub(super) fn types(
     module: &Module,
     fun: &naga::Function,
@@ -1535,13 +1536,26 @@ pub(super) fn types(
         }
         return (tys, shapes);
     }
-    let ctx = naga::proc::ResolveContext::with_locals(module, &fun.local_variables, &fun.arguments);
-    let mut typifier = naga::front::Typifier::new();
-    for (h, _) in fun.expressions.iter() {
-        if typifier.grow(h, &fun.expressions, &ctx).is_err() {
-            break;
+    let mut resolved: Vec<Option<naga::proc::TypeResolution>> = Vec::with_capacity(n);
+    for (h, e) in fun.expressions.iter() {
+        let r = {
+            let ctx = naga::proc::ResolveContext::with_locals(
+                module,
+                &fun.local_variables,
+                &fun.arguments,
+            );
+            ctx.resolve(e, |past| {
+                resolved
+                    .get(past.index())
+                    .and_then(Option::as_ref)
+                    .ok_or(naga::proc::ResolveError::InvalidScalar(past))
+            })
+            .ok()
+        };
+        if let Some(r) = &r {
+            record(h, r);
         }
-        record(h, &typifier[h]);
+        resolved.push(r);
     }
     (tys, shapes)
 }
