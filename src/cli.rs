@@ -1005,8 +1005,9 @@ fn display(p: &Path) -> String {
 /// ```text
 /// rust: 12 analysed, 1 skipped
 ///   skipped src/bad.rs: 3:5: expected `;`
-/// wgsl: 4 analysed, 0 skipped (3 fully, 1 partially)
+/// wgsl: 5 analysed, 0 skipped (3 fully, 1 partially, 1 unvalidated)
 ///   partially shaders/a.wgsl: undefined names stubbed: `CALL_EFFECTS`
+///   unvalidated shaders/b.wgsl: naga's validator rejects it: 9:5: …
 ///   lines: 120 of 130 linted; #ifdef branches: 40 of 50 lines in 6 configurations (30 in the first)
 /// findings per rule:
 ///   missing-half-offset: 2
@@ -1020,18 +1021,22 @@ pub fn print_statistics(stats: &Statistics, out: &mut dyn Write) -> io::Result<(
             lang.analysed,
             lang.skipped.len()
         )?;
-        if lang.partial.is_empty() {
+        let (partial, unvalidated) = (lang.partial.len(), lang.unvalidated.len());
+        if partial + unvalidated == 0 {
             writeln!(out)?;
         } else {
-            writeln!(
-                out,
-                " ({} fully, {} partially)",
-                lang.analysed - lang.partial.len(),
-                lang.partial.len()
-            )?;
+            let fully = lang.analysed - partial - unvalidated;
+            write!(out, " ({fully} fully, {partial} partially")?;
+            if unvalidated > 0 {
+                write!(out, ", {unvalidated} unvalidated")?;
+            }
+            writeln!(out, ")")?;
         }
         for (path, reason) in &lang.partial {
             writeln!(out, "  partially {}: {reason}", display(path))?;
+        }
+        for (path, reason) in &lang.unvalidated {
+            writeln!(out, "  unvalidated {}: {reason}", display(path))?;
         }
         for (path, reason) in &lang.skipped {
             writeln!(out, "  skipped {}: {reason}", display(path))?;

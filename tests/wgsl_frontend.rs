@@ -475,3 +475,84 @@ fn templates_and_fixtures_that_do_not_compile_are_skipped_not_errors() {
     assert!(!l.analysed && l.problems.len() == 1, "{:?}", l.problems);
     assert_eq!(l.depth, halfpixel::frontend::Depth::Full);
 }
+
+#[test]
+fn a_statement_naga_rejects_is_left_out_and_the_rest_keeps_its_types() {
+    // a built-in called with too few arguments: naga's front end rejects
+    // the statement, not the declarations around it
+    let text = "var<workgroup> n: atomic<u32>;\n@compute @workgroup_size(8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let x = f32(gid.x) * 0.5;\n    atomicAdd(&n);\n    let y = x + 1.0;\n}\n";
+    let l = lower(text);
+    assert!(l.analysed && l.problems.is_empty(), "{:?}", l.problems);
+    let halfpixel::frontend::Depth::Partial(why) = &l.depth else {
+        panic!("{:?}", l.depth)
+    };
+    assert!(why.contains("statements left out: 5:5 ("), "{why}");
+    let f = find(&l, "main");
+    let sum = f
+        .exprs
+        .iter()
+        .find(|e| &text[e.span.start..e.span.end] == "x + 1.0")
+        .expect("the statement after the left-out one");
+    assert_eq!(sum.ty.scalar, halfpixel::model::Scalar::Float);
+    assert!(!texts(f, text).iter().any(|t| t.contains("atomicAdd")));
+}
+
+#[test]
+fn atomics_read_without_atomic_load_are_read_as_values() {
+    let text = "var<workgroup> h: array<atomic<u32>, 4>;\n@compute @workgroup_size(4)\nfn main(@builtin(local_invocation_index) i: u32) {\n    let a = h[i] + atomicLoad(&h[0]);\n    atomicAdd(&h[i], a);\n}\n";
+    let l = lower(text);
+    assert!(l.analysed && l.problems.is_empty(), "{:?}", l.problems);
+    let halfpixel::frontend::Depth::Partial(why) = &l.depth else {
+        panic!("{:?}", l.depth)
+    };
+    assert!(why.contains("atomics read as plain values"), "{why}");
+    assert!(why.contains("statements left out: 5:5"), "{why}");
+    let f = find(&l, "main");
+    let read = f
+        .exprs
+        .iter()
+        .find(|e| &text[e.span.start..e.span.end] == "h[i]")
+        .expect("the direct read");
+    assert_eq!(
+        read.ty.scalar,
+        halfpixel::model::Scalar::Int { signed: false }
+    );
+}
+
+#[test]
+fn a_shader_the_validator_rejects_is_typed_by_naga_and_says_why() {
+    // the helper returns a vector where a scalar is declared: the
+    // validator rejects the module; every expression naga can type keeps
+    // its type
+    let text = "fn lum(c: vec3<f32>) -> f32 {\n    return c;\n}\n@compute @workgroup_size(8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let x = f32(gid.x) / 64.0;\n}\n";
+    let l = lower(text);
+    assert!(l.analysed && l.problems.is_empty(), "{:?}", l.problems);
+    let halfpixel::frontend::Depth::Unvalidated(why) = &l.depth else {
+        panic!("{:?}", l.depth)
+    };
+    assert!(
+        why.starts_with("naga's validator rejects it: 1:8: Function [0] 'lum' is invalid"),
+        "{why}"
+    );
+    assert!(
+        why.contains("does not match the declared return type"),
+        "{why}"
+    );
+    let f = find(&l, "main");
+    let div = f
+        .exprs
+        .iter()
+        .find(|e| &text[e.span.start..e.span.end] == "f32(gid.x) / 64.0")
+        .expect("the division");
+    assert_eq!(div.ty.scalar, halfpixel::model::Scalar::Float);
+}
+
+#[test]
+fn colliding_bindings_do_not_make_a_shader_unvalidated() {
+    let text = "@group(0) @binding(0) var<uniform> a: vec4<f32>;\n@group(0) @binding(0) var<uniform> b: vec4<f32>;\n@fragment\nfn fs() -> @location(0) vec4<f32> {\n    return a + b;\n}\n";
+    let l = lower(text);
+    assert!(l.analysed && l.problems.is_empty(), "{:?}", l.problems);
+    assert_eq!(l.depth, halfpixel::frontend::Depth::Full);
+    // still counted as a shader naga rejects: a fix must not add one
+    assert_eq!(l.invalid_shaders, 1);
+}

@@ -257,6 +257,10 @@ pub struct LanguageStats {
     /// shader uses stubbed, older-edition syntax rewritten); counted in
     /// `analysed` too.
     pub partial: Vec<(PathBuf, String)>,
+    /// Path and reason of each shader that parsed as written but that
+    /// naga's validator rejects (types from naga's type resolution, an
+    /// expression it cannot type unknown); counted in `analysed` too.
+    pub unvalidated: Vec<(PathBuf, String)>,
     /// Shader lines: non-blank lines of analysed files, of those inside
     /// `#ifdef` branches, and how many of these some configuration covered.
     pub lines: crate::frontend::LineCoverage,
@@ -432,9 +436,15 @@ impl CheckRun {
                 None => lang.analysed += 1,
             }
             if let Outcome::Linted { report, .. } = &f.outcome {
-                if let crate::frontend::Depth::Partial(why) = &report.depth {
-                    if report.analysed {
-                        lang.partial.push((f.path.clone(), why.clone()));
+                if report.analysed {
+                    match &report.depth {
+                        crate::frontend::Depth::Partial(why) => {
+                            lang.partial.push((f.path.clone(), why.clone()));
+                        }
+                        crate::frontend::Depth::Unvalidated(why) => {
+                            lang.unvalidated.push((f.path.clone(), why.clone()));
+                        }
+                        _ => {}
                     }
                 }
                 let l = &mut lang.lines;

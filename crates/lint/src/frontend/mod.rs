@@ -43,6 +43,11 @@ pub enum Depth {
     /// Rust syntax was rewritten. Findings that need what is missing may
     /// be absent.
     Partial(String),
+    /// Parsed as written, but naga's validator rejects it (the reason
+    /// given): types come from naga's type resolution, and an expression
+    /// it cannot type stays unknown, so findings that need its type are
+    /// absent.
+    Unvalidated(String),
     /// Not analysed, on purpose, for the reason given: a shader template or
     /// fixture that does not compile, syntax of another Rust edition. Not an
     /// error unless the user asks (`--strict`).

@@ -149,16 +149,39 @@ fn attempt(
     // its `enable f16;`, an imported binding array) go in a prefix whose
     // length is subtracted from every span.
     let mut prefix = String::new();
+    let mut left_out: Vec<String> = Vec::new();
+    let mut atomics_as_values = false;
     loop {
         let full = format!("{prefix}{}", composed.text);
         match naga::front::wgsl::parse_str(&full) {
             Ok(m) => {
-                let l = lower_parsed(&m, &full, prefix.len(), &composed);
+                let mut l = lower_parsed(&m, &full, prefix.len(), &composed, text);
+                let mut repairs = Vec::new();
+                if atomics_as_values {
+                    repairs.push("atomics read as plain values".to_string());
+                }
+                if !left_out.is_empty() {
+                    repairs.push(format!("statements left out: {}", left_out.join(", ")));
+                }
+                if !repairs.is_empty() {
+                    let why = format!("naga rejects parts: {}", repairs.join("; "));
+                    add_partial(&mut l.depth, why);
+                }
                 return (Attempt::Done(Box::new(l)), composed.dialect);
             }
             Err(e) => match missing_enable(e.message()) {
                 Some(ext) if !prefix.contains(ext) && prefix.len() < 200 => {
                     prefix = format!("enable {ext};{prefix}");
+                }
+                _ if !atomics_as_values
+                    && e.message()
+                        .starts_with("atomic variables cannot be accessed directly")
+                    && read_atomics_as_values(&mut composed.text) =>
+                {
+                    atomics_as_values = true;
+                }
+                _ if left_out.len() < MAX_LEFT_OUT
+                    && leave_out_rejected(&e, &mut composed, text, prefix.len(), &mut left_out) => {
                 }
                 _ => {
                     let msg = e.message();
@@ -178,6 +201,132 @@ fn attempt(
             },
         }
     }
+}
+
+/// At most this many statements of a file are left out (see
+/// [`leave_out_rejected`]); a file with more is not analysed.
+const MAX_LEFT_OUT: usize = 8;
+
+/// A statement in a function body that naga's front end rejects on a
+/// question of types (an atomic read without `atomicLoad`, an argument of
+/// the wrong type: not a syntax error, not an undefined name) is blanked
+/// in `composed` (same length), so the rest of the file parses and keeps
+/// its types. Not a declaration: what it declares would be undefined
+/// after it. Records `line:column (message)` in `left_out`; returns
+/// whether it blanked anything.
+fn leave_out_rejected(
+    e: &naga::front::wgsl::ParseError,
+    composed: &mut library::Composed,
+    text: &str,
+    offset: usize,
+    left_out: &mut Vec<String>,
+) -> bool {
+    let message = e.message();
+    if message.contains("no definition in scope")
+        || message.contains("invalid field accessor")
+        || message.starts_with("expected ")
+        || message.starts_with("unexpected ")
+    {
+        return false;
+    }
+    let Some(at) = e
+        .labels()
+        .next()
+        .and_then(|(s, _)| s.to_range())
+        .map(|r| r.start.saturating_sub(offset))
+    else {
+        return false;
+    };
+    let user = &composed.text[..composed.limit];
+    if at >= user.len() {
+        return false;
+    }
+    let spans = statements::scan(user);
+    let containing = |s: &Span| s.start <= at && at < s.end;
+    let Some(stmt) = spans
+        .iter()
+        .filter(|s| containing(s))
+        .min_by_key(|s| s.end - s.start)
+        .copied()
+    else {
+        return false;
+    };
+    let nested = spans
+        .iter()
+        .any(|s| *s != stmt && s.start <= stmt.start && stmt.end <= s.end);
+    let declares = {
+        let first = user[stmt.start..stmt.end]
+            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .next()
+            .unwrap_or("");
+        matches!(
+            first,
+            "let" | "var" | "const" | "fn" | "struct" | "alias" | "override"
+        )
+    };
+    if !nested || declares {
+        return false;
+    }
+    let blank: String = user[stmt.start..stmt.end]
+        .bytes()
+        .map(|b| {
+            if b == b'\n' || b == b'\r' {
+                b as char
+            } else {
+                ' '
+            }
+        })
+        .collect();
+    composed.text.replace_range(stmt.start..stmt.end, &blank);
+    let pos = SourceFile::new("", Language::Wgsl, text).line_col(stmt.start);
+    left_out.push(format!("{}:{} ({message})", pos.line, pos.column));
+    true
+}
+
+/// A shader that reads atomics without `atomicLoad` (older naga accepted
+/// it; naga 30 rejects the whole file): every `atomic<T>` in `text` becomes
+/// `T` and every `atomicLoad(` a dereference `*(`, padded with spaces to
+/// the same length, so the reads parse with the type the author meant. The
+/// other atomic built-ins then name a pointer that is not atomic, and their
+/// statements are left out ([`leave_out_rejected`]). Returns whether
+/// anything changed.
+fn read_atomics_as_values(text: &mut String) -> bool {
+    let mut edits: Vec<(usize, String)> = Vec::new();
+    let b = text.as_bytes();
+    let boundary = |i: usize| i == 0 || !lower::is_ident_byte(b[i - 1]);
+    for (i, _) in text.match_indices("atomic<") {
+        let Some(close) = text[i..].find('>').map(|j| i + j) else {
+            continue;
+        };
+        let inner = text[i + "atomic<".len()..close].trim();
+        if !boundary(i) || !is_plain_ident(inner) {
+            continue;
+        }
+        let len = close + 1 - i;
+        edits.push((i, format!("{inner:<len$}")));
+    }
+    for (i, _) in text.match_indices("atomicLoad") {
+        let rest = text[i + "atomicLoad".len()..].trim_start();
+        if boundary(i) && rest.starts_with('(') {
+            edits.push((i, format!("{:>10}", "*")));
+        }
+    }
+    for (i, with) in &edits {
+        text.replace_range(*i..*i + with.len(), with);
+    }
+    !edits.is_empty()
+}
+
+/// Marks a file as partially analysed for `why`, keeping what was said
+/// before.
+fn add_partial(depth: &mut super::Depth, why: String) {
+    *depth = match std::mem::take(depth) {
+        super::Depth::Full => super::Depth::Partial(why),
+        super::Depth::Unvalidated(before) | super::Depth::Partial(before) => {
+            super::Depth::Partial(format!("{why}; {before}"))
+        }
+        skipped @ super::Depth::Skipped(_) => skipped,
+    };
 }
 
 /// Tries configurations in turn: no shader defs, every def, then a def set
@@ -250,10 +399,13 @@ fn with_stubs(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Op
                         return Some(*l);
                     }
                     let list: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-                    l.depth = super::Depth::Partial(format!(
-                        "undefined names stubbed: {}",
-                        list.join(", ")
-                    ));
+                    let why = format!("undefined names stubbed: {}", list.join(", "));
+                    // The stubs' types are guesses: what the validator
+                    // says of them is no news.
+                    if let super::Depth::Unvalidated(_) = l.depth {
+                        l.depth = super::Depth::Full;
+                    }
+                    add_partial(&mut l.depth, why);
                     return Some(*l);
                 }
                 // A name an unresolved import explains stays that problem:
@@ -494,7 +646,8 @@ fn first_configuration(
 }
 
 /// The def search, from `set`: while naga misses a name that an `#ifdef D`
-/// region (of the file or of a module it imports) declares, `D` is added.
+/// region (of the file or of a module it imports) declares, `D` is added,
+/// in place of a def added earlier for a name `D` declares as well.
 /// Returns the lowered configuration and the defs it ended with.
 fn search_defs(
     path: &std::path::Path,
@@ -503,6 +656,8 @@ fn search_defs(
     mut set: BTreeSet<String>,
 ) -> Option<(Lowered, BTreeSet<String>)> {
     let mut extra = BTreeSet::new();
+    let mut added: Vec<(String, String)> = Vec::new();
+    let mut dropped: BTreeSet<String> = BTreeSet::new();
     for _ in 0..16 {
         let (a, _) = attempt(path, text, library, Defs::Set(&set), &extra, "");
         let (missing, undefined, module_texts) = match a {
@@ -516,13 +671,33 @@ fn search_defs(
         };
         let x = missing?;
         let name = x.rsplit("__").next().unwrap_or(&x).to_string();
-        let def = std::iter::once(text)
+        let texts: Vec<&str> = std::iter::once(text)
             .chain(module_texts.iter().map(String::as_str))
-            .flat_map(|t| preprocess::defs_declaring(t, &name))
-            .find(|d| !set.contains(d));
+            .collect();
+        let declaring = |name: &str| -> Vec<String> {
+            texts
+                .iter()
+                .flat_map(|t| preprocess::defs_declaring(t, name))
+                .collect()
+        };
+        let def = declaring(&name)
+            .into_iter()
+            .find(|d| !set.contains(d) && !dropped.contains(d));
         match def {
             Some(d) => {
-                set.insert(d);
+                // A def added earlier for a name `d` declares too was one
+                // of its alternatives (bevy's meshlet passes each declare
+                // the same bindings): `d` replaces it.
+                added.retain(|(earlier, why): &(String, String)| {
+                    let replaced = declaring(why).contains(&d);
+                    if replaced {
+                        set.remove(earlier);
+                        dropped.insert(earlier.clone());
+                    }
+                    !replaced
+                });
+                set.insert(d.clone());
+                added.push((d, name));
             }
             None if undefined && extra.insert(x) => {}
             None => return None,
@@ -678,13 +853,23 @@ fn lower_parsed(
     full: &str,
     offset: usize,
     composed: &library::Composed,
+    text: &str,
 ) -> Lowered {
-    let mut validator = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::all(),
-    );
-    let info = validator.validate(module).ok();
-    let invalid_shaders = usize::from(info.is_none());
+    use naga::valid::{Capabilities, ValidationFlags, Validator};
+    let validated = Validator::new(ValidationFlags::all(), Capabilities::all()).validate(module);
+    let invalid_shaders = usize::from(validated.is_err());
+    // Bindings that collide (two `#ifdef` branches' resources at one
+    // slot, as a def set the search chose may join) say nothing of types:
+    // without that check the validator still types every expression.
+    let relaxed = ValidationFlags::all() - ValidationFlags::BINDINGS;
+    let validated = match validated {
+        Ok(info) => Ok(info),
+        Err(_) => Validator::new(relaxed, Capabilities::all()).validate(module),
+    };
+    let (info, depth) = match validated {
+        Ok(info) => (Some(info), super::Depth::Full),
+        Err(e) => (None, super::Depth::Unvalidated(rejection(&e, offset, text))),
+    };
     let limit = composed.limit;
     let functions = lower::lower_module(module, info.as_ref(), full, offset, offset + limit);
     let flow = ir::lower_module(module, info.as_ref(), full, offset, offset + limit);
@@ -711,9 +896,39 @@ fn lower_parsed(
         problems: Vec::new(),
         analysed: true,
         invalid_shaders,
+        depth,
         flow,
         ..Default::default()
     }
+}
+
+/// One line for what naga's validator rejects: where (the innermost span
+/// naga gives, when it is in the user's `text`) and the chain of causes,
+/// innermost last.
+fn rejection(
+    e: &naga::WithSpan<naga::valid::ValidationError>,
+    offset: usize,
+    text: &str,
+) -> String {
+    let mut causes = vec![e.as_inner().to_string()];
+    let mut source = std::error::Error::source(e.as_inner());
+    while let Some(s) = source {
+        causes.push(s.to_string());
+        source = s.source();
+    }
+    causes.dedup();
+    let at = e
+        .spans()
+        .filter_map(|(s, _)| s.to_range())
+        .map(|r| r.start.saturating_sub(offset))
+        .filter(|&start| start < text.len())
+        .last()
+        .map(|start| {
+            let p = SourceFile::new("", Language::Wgsl, text).line_col(start);
+            format!("{}:{}: ", p.line, p.column)
+        })
+        .unwrap_or_default();
+    format!("naga's validator rejects it: {at}{}", causes.join(": "))
 }
 
 /// One line saying why a file was not analysed.
