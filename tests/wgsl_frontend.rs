@@ -556,3 +556,17 @@ fn colliding_bindings_do_not_make_a_shader_unvalidated() {
     // still counted as a shader naga rejects: a fix must not add one
     assert_eq!(l.invalid_shaders, 1);
 }
+
+#[test]
+fn a_rejected_statement_that_writes_a_local_is_not_left_out() {
+    // leaving out the assignment would hide the write to `p`: the file is
+    // not analysed rather than analysed wrongly
+    let text = "@compute @workgroup_size(8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    var p = vec2<f32>(gid.xy);\n    p = select(p + 0.5);\n    let uv = p / 64.0;\n}\n";
+    let l = lower(text);
+    assert!(!l.analysed, "{:?}", l.depth);
+    assert!(l.problems[0].message.contains("wrong number of arguments"));
+    // nor a call that writes a local through a pointer
+    let text = "@compute @workgroup_size(8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    var x = gid.x;\n    atomicAdd(&x, 1u);\n}\n";
+    let l = lower(text);
+    assert!(!l.analysed, "{:?}", l.depth);
+}

@@ -208,11 +208,13 @@ fn attempt(
 const MAX_LEFT_OUT: usize = 8;
 
 /// A statement in a function body that naga's front end rejects on a
-/// question of types (an atomic read without `atomicLoad`, an argument of
-/// the wrong type: not a syntax error, not an undefined name) is blanked
-/// in `composed` (same length), so the rest of the file parses and keeps
-/// its types. Not a declaration: what it declares would be undefined
-/// after it. Records `line:column (message)` in `left_out`; returns
+/// question of types (an atomic built-in on a pointer that is not atomic,
+/// a built-in called with the wrong arguments: not a syntax error, not an
+/// undefined name) is blanked in `composed` (same length), so the rest of
+/// the file parses and keeps its types. Only a call statement that writes
+/// nothing the analysis follows ([`writes_nothing_local`]): a declaration
+/// left out would leave its names undefined, an assignment or a branch
+/// left out would hide a write. Records `line:column (message)` in `left_out`; returns
 /// whether it blanked anything.
 fn leave_out_rejected(
     e: &naga::front::wgsl::ParseError,
@@ -254,17 +256,7 @@ fn leave_out_rejected(
     let nested = spans
         .iter()
         .any(|s| *s != stmt && s.start <= stmt.start && stmt.end <= s.end);
-    let declares = {
-        let first = user[stmt.start..stmt.end]
-            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-            .next()
-            .unwrap_or("");
-        matches!(
-            first,
-            "let" | "var" | "const" | "fn" | "struct" | "alias" | "override"
-        )
-    };
-    if !nested || declares {
+    if !nested || !writes_nothing_local(user, &user[stmt.start..stmt.end]) {
         return false;
     }
     let blank: String = user[stmt.start..stmt.end]
@@ -315,6 +307,60 @@ fn read_atomics_as_values(text: &mut String) -> bool {
         text.replace_range(*i..*i + with.len(), with);
     }
     !edits.is_empty()
+}
+
+/// Whether `stmt` is a call statement (`f(a, b);`) that hides no write the
+/// analysis would miss once it is left out: not a declaration, assignment,
+/// branch, loop or return, and every pointer it passes (`&x[i]`) is to a
+/// module-scope variable (declared `var<…> x` in `user`), whose value the
+/// analysis does not follow.
+fn writes_nothing_local(user: &str, stmt: &str) -> bool {
+    let callee: String = stmt
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect();
+    let keyword = matches!(
+        callee.as_str(),
+        "let" | "var" | "const" | "if" | "for" | "while" | "loop" | "switch" | "return"
+    );
+    let Some(args) = stmt[callee.len()..].trim_start().strip_prefix('(') else {
+        return false;
+    };
+    let mut depth = 1;
+    let mut close = None;
+    for (i, c) in args.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if depth == 0 {
+            close = Some(i);
+            break;
+        }
+    }
+    let Some(close) = close else { return false };
+    if callee.is_empty() || keyword || args[close + 1..].trim() != ";" {
+        return false;
+    }
+    let args = &args[..close];
+    args.match_indices('&').all(|(i, _)| {
+        let root: String = args[i + 1..]
+            .trim_start()
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        !root.is_empty()
+            && user.match_indices(&root).any(|(j, _)| {
+                let before = user[..j].trim_end();
+                let after = user[j + root.len()..].trim_start();
+                before.ends_with('>')
+                    && before
+                        .rfind("var<")
+                        .is_some_and(|v| !before[v..].contains([';', '{', '}']))
+                    && after.starts_with(':')
+            })
+    })
 }
 
 /// Marks a file as partially analysed for `why`, keeping what was said
