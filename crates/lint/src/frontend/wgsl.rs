@@ -122,6 +122,9 @@ enum Attempt {
     },
 }
 
+/// One configuration: composes, parses, lowers. With `repair`, what naga's
+/// front end rejects in parts is left out ([`read_atomics_as_values`],
+/// [`leave_out_rejected`]) rather than failing the attempt.
 fn attempt(
     path: &std::path::Path,
     text: &str,
@@ -129,6 +132,7 @@ fn attempt(
     defs: Defs,
     extra: &BTreeSet<String>,
     stubs: &str,
+    repair: bool,
 ) -> (Attempt, bool) {
     let mut composed = library::compose(library, path, text, defs, extra);
     composed.text.push_str(stubs);
@@ -173,14 +177,16 @@ fn attempt(
                 Some(ext) if !prefix.contains(ext) && prefix.len() < 200 => {
                     prefix = format!("enable {ext};{prefix}");
                 }
-                _ if !atomics_as_values
+                _ if repair
+                    && !atomics_as_values
                     && e.message()
                         .starts_with("atomic variables cannot be accessed directly")
                     && read_atomics_as_values(&mut composed.text) =>
                 {
                     atomics_as_values = true;
                 }
-                _ if left_out.len() < MAX_LEFT_OUT
+                _ if repair
+                    && left_out.len() < MAX_LEFT_OUT
                     && leave_out_rejected(&e, &mut composed, text, prefix.len(), &mut left_out) => {
                 }
                 _ => {
@@ -403,9 +409,18 @@ fn lower_configurations(path: &std::path::Path, text: &str, library: &ShaderLibr
         None => text,
     };
     let total = text.lines().filter(|l| !l.trim().is_empty()).count();
-    match first_configuration(path, text, library) {
-        Ok((mut lowered, config)) => {
-            cover_branches(&mut lowered, path, text, library, &config);
+    // A configuration that compiles as written beats one that compiles
+    // only with parts left out.
+    let first = first_configuration(path, text, library, false)
+        .map(|(l, c)| (l, c, false))
+        .or_else(|not_analysed| {
+            first_configuration(path, text, library, true)
+                .map(|(l, c)| (l, c, true))
+                .map_err(|_| not_analysed)
+        });
+    match first {
+        Ok((mut lowered, config, repair)) => {
+            cover_branches(&mut lowered, path, text, library, &config, repair);
             let l = &mut lowered.lines;
             l.total = total;
             l.linted = total - (l.conditional - l.covered);
@@ -439,7 +454,7 @@ fn with_stubs(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Op
         let mut names: Vec<String> = placeholders.clone();
         let extra = BTreeSet::new();
         for _ in 0..12 {
-            match attempt(path, text, library, defs, &extra, &stubs).0 {
+            match attempt(path, text, library, defs, &extra, &stubs, true).0 {
                 Attempt::Done(mut l) => {
                     if names.is_empty() {
                         return Some(*l);
@@ -636,6 +651,7 @@ fn first_configuration(
     path: &std::path::Path,
     text: &str,
     library: &ShaderLibrary,
+    repair: bool,
 ) -> Result<(Lowered, Config), Box<Lowered>> {
     let mut first_error: Option<Problem> = None;
     let not_analysed = |p: Option<Problem>| {
@@ -650,7 +666,7 @@ fn first_configuration(
     for defs in [Defs::None, Defs::All] {
         let mut extra = BTreeSet::new();
         for _ in 0..8 {
-            let (a, d) = attempt(path, text, library, defs, &extra, "");
+            let (a, d) = attempt(path, text, library, defs, &extra, "", repair);
             dialect |= d;
             match a {
                 Attempt::Done(l) => {
@@ -685,7 +701,7 @@ fn first_configuration(
             return Err(not_analysed(first_error));
         }
     }
-    match search_defs(path, text, library, BTreeSet::new()) {
+    match search_defs(path, text, library, BTreeSet::new(), repair) {
         Some((l, set)) => Ok((l, Config::Set(set))),
         None => Err(not_analysed(first_error)),
     }
@@ -700,12 +716,13 @@ fn search_defs(
     text: &str,
     library: &ShaderLibrary,
     mut set: BTreeSet<String>,
+    repair: bool,
 ) -> Option<(Lowered, BTreeSet<String>)> {
     let mut extra = BTreeSet::new();
     let mut added: Vec<(String, String)> = Vec::new();
     let mut dropped: BTreeSet<String> = BTreeSet::new();
     for _ in 0..16 {
-        let (a, _) = attempt(path, text, library, Defs::Set(&set), &extra, "");
+        let (a, _) = attempt(path, text, library, Defs::Set(&set), &extra, "", repair);
         let (missing, undefined, module_texts) = match a {
             Attempt::Done(l) => return Some((*l, set)),
             Attempt::Failed {
@@ -769,6 +786,7 @@ fn cover_branches(
     text: &str,
     library: &ShaderLibrary,
     first: &Config,
+    repair: bool,
 ) {
     let pre = preprocess::preprocess_with(text, first.defs());
     let conditional = pre.conditional;
@@ -803,7 +821,7 @@ fn cover_branches(
                 continue;
             }
             attempts += 1;
-            let Some((more, set)) = search_defs(path, text, library, set) else {
+            let Some((more, set)) = search_defs(path, text, library, set, repair) else {
                 continue;
             };
             let active = preprocess::preprocess_with(text, Defs::Set(&set)).active;
