@@ -37,6 +37,7 @@ pub struct Incremental {
     settings: Option<Settings>,
     parts: HashMap<Rc<str>, PartInfo>,
     groups: HashMap<GroupKey, GroupResult>,
+    scope: Option<KeptScope>,
     last: Option<Reuse>,
 }
 
@@ -69,7 +70,35 @@ struct PartInfo {
 
 /// The parts of a group in order: their texts and, relative to each part,
 /// the lines near `halfpixel` comments.
-type GroupKey = Vec<(Rc<str>, Vec<usize>)>;
+type GroupKey = Vec<(Text, Vec<usize>)>;
+
+/// A part's text, compared by identity: while a key holds it, its `Rc` is
+/// the one [`Incremental::parts`] holds for that text, so the same `Rc` is
+/// the same text (and hashing a pointer is cheaper than hashing the text).
+#[derive(Clone)]
+struct Text(Rc<str>);
+
+impl PartialEq for Text {
+    fn eq(&self, other: &Self) -> bool {
+        Rc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl Eq for Text {}
+
+impl std::hash::Hash for Text {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        (Rc::as_ptr(&self.0) as *const u8 as usize).hash(h);
+    }
+}
+
+/// The file's names as the last lint read them.
+struct KeptScope {
+    names: Vec<String>,
+    uses: Vec<(String, String)>,
+    canonical: Vec<(String, String)>,
+    scope: rust_ir::FileScope,
+}
 
 struct GroupResult {
     /// Where its parts were when the findings were made.
@@ -89,6 +118,8 @@ struct Part<'t> {
     flow: Option<Vec<ir::Function>>,
     /// Index in the file's functions of its first function.
     first_fn: usize,
+    /// Its text's entry among the lint's [`PartInfo`]s.
+    slot: usize,
 }
 
 impl Incremental {
@@ -145,13 +176,16 @@ impl Incremental {
                 file: None,
                 flow: None,
                 first_fn: 0,
+                slot: 0,
             });
             line += text.bytes().filter(|&b| b == b'\n').count();
         }
         // Each new text parsed once; its names and `use`s read.
-        let mut used: HashMap<Rc<str>, PartInfo> = HashMap::with_capacity(parts.len());
+        let mut infos: Vec<(Rc<str>, PartInfo)> = Vec::new();
+        let mut index: HashMap<&str, usize> = HashMap::with_capacity(parts.len());
         for (i, p) in parts.iter_mut().enumerate() {
-            if used.contains_key(p.text) {
+            if let Some(&slot) = index.get(p.text) {
+                p.slot = slot;
                 continue;
             }
             let info = match self.parts.remove_entry(p.text) {
@@ -173,29 +207,48 @@ impl Incremental {
                 self.parts.insert(info.0, info.1);
                 return None;
             }
-            used.insert(info.0, info.1);
+            p.slot = infos.len();
+            index.insert(p.text, p.slot);
+            infos.push(info);
         }
-        let info = |p: &Part| &used[p.text];
-        let mut fn_names: Vec<String> = Vec::new();
-        let mut uses = Vec::new();
+        let mut functions = 0;
         for p in &mut parts {
-            p.first_fn = fn_names.len();
-            fn_names.extend(info(p).fn_names.iter().cloned());
-            uses.extend(info(p).uses.iter().cloned());
+            p.first_fn = functions;
+            functions += infos[p.slot].1.fn_names.len();
         }
-        let scope = rust_ir::FileScope::new(uses.iter().cloned(), &fn_names);
+        let names = || {
+            parts
+                .iter()
+                .flat_map(|p| infos[p.slot].1.fn_names.iter().map(String::as_str))
+        };
+        let uses = || parts.iter().flat_map(|p| infos[p.slot].1.uses.iter());
+        let same_scope = self.scope.as_ref().is_some_and(|kept| {
+            kept.names.iter().map(String::as_str).eq(names()) && kept.uses.iter().eq(uses())
+        });
+        if !same_scope {
+            let names: Vec<String> = names().map(str::to_string).collect();
+            let uses: Vec<(String, String)> = uses().cloned().collect();
+            let mut canonical: Vec<(String, String)> = uses
+                .iter()
+                .cloned()
+                .collect::<HashMap<_, _>>()
+                .into_iter()
+                .collect();
+            canonical.sort();
+            self.scope = Some(KeptScope {
+                scope: rust_ir::FileScope::new(uses.iter().cloned(), &names),
+                names,
+                uses,
+                canonical,
+            });
+        }
+        let kept_scope = self.scope.take()?;
+        let scope = &kept_scope.scope;
         let marked =
             frontend::wants_statements(content).then(|| frontend::rust::marked_lines(content));
-        let mut canonical_uses: Vec<(String, String)> = uses
-            .iter()
-            .cloned()
-            .collect::<HashMap<_, _>>()
-            .into_iter()
-            .collect();
-        canonical_uses.sort();
         let settings = Settings {
             filter: format!("{filter:?}"),
-            uses: canonical_uses,
+            uses: kept_scope.canonical.clone(),
             statements: marked.is_some(),
         };
         if self.settings.as_ref() != Some(&settings) {
@@ -205,14 +258,14 @@ impl Incremental {
         // New parts' IR, which tells what they call.
         for p in &mut parts {
             if let Some(file) = &p.file {
-                p.flow = Some(lower_flow(file, p.span.start, &scope));
-                used.get_mut(p.text)?.looked_up = scope.take_looked_up();
+                p.flow = Some(lower_flow(file, p.span.start, scope));
+                infos[p.slot].1.looked_up = scope.take_looked_up();
             }
         }
         let owner = |fid: usize| parts.partition_point(|p| p.first_fn <= fid) - 1;
         let mut groups = UnionFind::new(parts.len());
         for (i, p) in parts.iter().enumerate() {
-            for name in &used[p.text].looked_up {
+            for name in &infos[p.slot].1.looked_up {
                 if let Some(fid) = scope.function(name) {
                     groups.union(i, owner(fid));
                 }
@@ -234,7 +287,7 @@ impl Incremental {
                 .iter()
                 .map(|&i| {
                     let p = &parts[i];
-                    let text = used.get_key_value(p.text).map(|(k, _)| k.clone())?;
+                    let text = Text(infos[p.slot].0.clone());
                     Some((text, relative_lines(marked.as_ref(), p)))
                 })
                 .collect::<Option<_>>()?;
@@ -246,7 +299,7 @@ impl Incremental {
                 }
                 None => {
                     reuse.linted += 1;
-                    let (d, s) = lint_group(source, filter, &mut parts, &group, &scope, &marked)?;
+                    let (d, s) = lint_group(source, filter, &mut parts, &group, scope, &marked)?;
                     GroupResult {
                         ranges: ranges.clone(),
                         diagnostics: d,
@@ -260,7 +313,8 @@ impl Incremental {
             kept_groups.insert(key, result);
         }
         // What this text does not use is dropped: the cache holds one text.
-        self.parts = used;
+        self.parts = infos.into_iter().collect();
+        self.scope = Some(kept_scope);
         self.groups = kept_groups;
         self.last = Some(reuse);
         let lowered = frontend::Lowered {
