@@ -734,3 +734,118 @@ fn rounding_a_mapping_without_its_half_offers_no_fix_that_keeps_it_wrong() {
     assert_eq!(source.line_col(rounded[0].primary.span.start).line, 4);
     assert!(rounded[0].fix.is_none(), "{:?}", rounded[0].fix);
 }
+
+#[test]
+fn a_corner_aligned_extent_is_the_loop_bound_minus_one_through_a_let() {
+    check(
+        "pub fn f(out: &mut Vec<f32>, cols: usize) {
+    let last = cols - 1;
+    for x in 0..cols {
+        out.push(x as f32 / last as f32);
+    }
+}",
+        &["4:corner-aligned-extent"],
+    );
+    // A count of samples, not an image's axis: a linspace.
+    check(
+        "pub fn f(out: &mut Vec<f32>, count: usize) {
+    for i in 0..count {
+        out.push(i as f32 / (count - 1) as f32);
+    }
+}",
+        &[],
+    );
+}
+
+#[test]
+fn a_graph_of_the_normalized_index_is_no_pixel_mapping() {
+    // The value of `t` picks the row that `x` marks: a plot of `sin`.
+    check(
+        "pub fn f(buf: &mut [u8], width: usize, height: usize) {
+    for x in 0..width {
+        let t = x as f32 / (width - 1) as f32;
+        let y = (t.sqrt() * (height - 1) as f32) as usize;
+        buf[y * width + x] = 255;
+    }
+}",
+        &[],
+    );
+    // Read from another row of the image: a lookup, reported.
+    check(
+        "pub fn f(dst: &mut [u8], src: &[u8], width: usize, height: usize) {
+    for y in 0..height {
+        for x in 0..width {
+            let t = x as f32 / (width - 1) as f32;
+            let dy = (t.sqrt() * 4.0) as usize;
+            dst[y * width + x] = src[(y + dy).min(height - 1) * width + x];
+        }
+    }
+}",
+        &["4:corner-aligned-extent"],
+    );
+}
+
+#[test]
+fn an_index_wrapped_into_bins_has_no_pixel_extent() {
+    let text = "struct P { bins: u32 }
+@group(0) @binding(0) var<uniform> params: P;
+@group(0) @binding(1) var<storage, read_write> out: array<f32>;
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let bin = gid.x % params.bins;
+    out[gid.x] = f32(bin) / f32(params.bins - 1u);
+}
+";
+    assert_eq!(findings(Language::Wgsl, text), Vec::<String>::new());
+}
+
+#[test]
+fn an_aspect_ratio_of_one_images_extents_divided_in_integers() {
+    check(
+        "pub fn f(img: &image::RgbImage) -> f32 {
+    let (w, h) = img.dimensions();
+    (w / h) as f32
+}",
+        &["3:integer-division-before-cast"],
+    );
+    // A count of tiles, and a quotient exact by construction.
+    check(
+        "const TILE: u32 = 16;
+pub fn f(width: u32, height: u32) -> (f32, f32) {
+    let w = 2 * height;
+    ((width / TILE) as f32, (w / height) as f32)
+}",
+        &[],
+    );
+    let wgsl = "@group(0) @binding(0) var t: texture_2d<f32>;
+@fragment
+fn main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let dims = textureDimensions(t);
+    let aspect = f32(dims.x / dims.y);
+    return vec4<f32>(pos.x / 800.0 * aspect);
+}
+";
+    assert_eq!(
+        findings(Language::Wgsl, wgsl),
+        ["5:integer-division-before-cast"]
+    );
+}
+
+#[test]
+fn a_counter_of_a_slices_items_is_no_pixel() {
+    // Plots laid out on a grid whose first and last cells sit on the
+    // edges: a layout, not an image (bevy's easing_functions example).
+    check(
+        "const COLS: usize = 3;
+pub fn f(functions: &[u32], width: f32) -> Vec<f32> {
+    let mut xs = Vec::new();
+    for (row, chunk) in functions.chunks(COLS).enumerate() {
+        for (col, _f) in chunk.iter().enumerate() {
+            xs.push(width / (COLS - 1) as f32 * col as f32 + row as f32);
+        }
+    }
+    xs
+}",
+        &[],
+    );
+}

@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // Integer division before the conversion: the quotient is 0 for every
 // pixel but the last.
 struct Params {

@@ -19,7 +19,7 @@ pub fn row_of_us(width: u32) -> Vec<f32> {
 
 pub fn shade(x: u32, y: u32, width: u32, height: u32) -> [f32; 2] {
     let col = x;
-    let s = (col as f32 + 0.5) / width as f32; //~ integer-division-before-cast
+    let s = (col / width) as f32; //~ integer-division-before-cast
     [s, (y / height) as f32] //~ integer-division-before-cast
 }
 

@@ -452,6 +452,20 @@ impl Analyzer<'_> {
                     "1" => "y".to_string(),
                     _ => name,
                 };
+                // `v.zw.x` is `v.z`: one component, whatever the swizzles.
+                if let Op::Field(bb, outer) = self.op(b) {
+                    let pick = "xyzw".find(name.as_str()).filter(|_| name.len() == 1);
+                    if let (true, Some(i)) = (is_swizzle(outer) && outer.len() > 1, pick) {
+                        if let Some(c) = outer.chars().nth(i) {
+                            let node = KeyNode::Field(self.keys[*bb], c.to_string());
+                            let k = self.interner.key(node);
+                            if self.api_extents.contains(&self.keys[b]) {
+                                self.api_extents.insert(k);
+                            }
+                            return k;
+                        }
+                    }
+                }
                 KeyNode::Field(self.keys[b], name)
             }
             Op::Index(b, i) => match self.const_of(i) {
@@ -515,9 +529,11 @@ impl Analyzer<'_> {
             _ => KeyNode::Unique(self.fid, v),
         };
         let k = self.interner.key(node);
-        // A field of an API extent (`textureDimensions(t).x`, `size.x`).
-        if let Op::Field(b, _) = self.op(v) {
-            if self.api_extents.contains(&self.keys[*b]) {
+        // A field of an API extent (`textureDimensions(t).x`, `size.x`), or
+        // one a library's layout makes a size (`view.viewport.zw`).
+        if let Op::Field(b, name) = self.op(v) {
+            let sized = matches!(self.op(*b), Op::Field(_, f) if api::is_extent_field(f, name));
+            if sized || self.api_extents.contains(&self.keys[*b]) {
                 self.api_extents.insert(k);
             }
         }

@@ -324,6 +324,16 @@ pub fn type_named(name: &str) -> Ty {
     }
 }
 
+/// Fields that hold a size by a library's layout, read at these
+/// components: Bevy's `View.viewport` is `(x, y, width, height)`.
+const EXTENT_FIELDS: &[(&str, &str)] = &[("viewport", "zw"), ("viewport", "z"), ("viewport", "w")];
+
+/// `view.viewport.zw`: the components `swizzle` of a field `field` are an
+/// extent.
+pub fn is_extent_field(field: &str, swizzle: &str) -> bool {
+    EXTENT_FIELDS.contains(&(field, swizzle))
+}
+
 /// The type of a struct field read by name, when the name fixes it.
 pub fn field_type(name: &str) -> Ty {
     match name {

@@ -93,6 +93,54 @@ pub fn is_grid_scale_name(name: &str) -> bool {
         })
 }
 
+/// Words of an extent that belongs to one axis of an image: `width`,
+/// `image_height`, `cols`. A generic `size` or `n` may count anything.
+const AXIS_EXTENT_WORDS: &[&str] = &[
+    "width", "height", "w", "h", "cols", "columns", "rows", "nx", "ny",
+];
+/// Words of a size that is not an image's: a tile, a cell, a block.
+const TILE_WORDS: &[&str] = &[
+    "tile", "tiles", "cell", "cells", "block", "blocks", "chunk", "glyph", "group", "bin", "bins",
+    "kernel", "patch", "step", "stride",
+];
+
+/// `width`, `image_height`, `cols`: named like one axis of an image.
+pub fn is_axis_extent_name(name: &str) -> bool {
+    let ws = words(name);
+    ws.iter().any(|w| AXIS_EXTENT_WORDS.contains(&w.as_str()))
+        && !ws.iter().any(|w| TILE_WORDS.contains(&w.as_str()))
+}
+
+/// Named like an image's extent, not a tile's or a cell's (`size`,
+/// `resolution`, `dst_w`; not `tile_size`).
+pub fn is_image_extent_name(name: &str) -> bool {
+    is_extent_name(name) && !words(name).iter().any(|w| TILE_WORDS.contains(&w.as_str()))
+}
+
+/// The axis an extent's name measures: `width`, `cols` → `x`; `height`,
+/// `rows` → `y`.
+pub fn axis_of_extent_name(name: &str) -> Option<&'static str> {
+    let ws = words(name);
+    if ws.iter().any(|w| TILE_WORDS.contains(&w.as_str())) {
+        return None;
+    }
+    ws.iter().find_map(|w| match w.as_str() {
+        "width" | "w" | "cols" | "columns" | "nx" => Some("x"),
+        "height" | "h" | "rows" | "ny" => Some("y"),
+        _ => None,
+    })
+}
+
+/// `i`, `j`, `idx`, `offset`: a counter's name, not a coordinate's.
+pub fn is_counter_name(name: &str) -> bool {
+    words(name).last().is_some_and(|w| {
+        matches!(
+            w.as_str(),
+            "i" | "j" | "k" | "n" | "idx" | "index" | "offset" | "linear" | "flat"
+        )
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,5 +158,12 @@ mod tests {
         assert!(!is_unit_coordinate_name("position"));
         assert!(is_grid_scale_name("inv_scale"));
         assert!(!is_grid_scale_name("scale_factor"));
+        assert!(is_axis_extent_name("image_width"));
+        assert!(!is_axis_extent_name("tile_width"));
+        assert!(!is_axis_extent_name("size"));
+        assert!(is_image_extent_name("resolution"));
+        assert!(!is_image_extent_name("TILE_SIZE"));
+        assert!(is_counter_name("i"));
+        assert!(!is_counter_name("x"));
     }
 }

@@ -8,13 +8,17 @@ use crate::facts::{Evidence, Fact, Index, Offset, Pixelness};
 use crate::ir::*;
 use crate::names;
 
+mod corner_aligned_extent;
 mod index_as_position;
+mod integer_division_before_cast;
 mod missing_half_offset;
 mod round_to_pixel;
 mod texels;
 mod unclamped_texel_index;
 
+pub use corner_aligned_extent::corner_aligned_extent;
 pub use index_as_position::index_as_position;
+pub use integer_division_before_cast::integer_division_before_cast;
 pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
 pub use round_to_pixel::round_to_pixel;
 pub use unclamped_texel_index::unclamped_texel_index;
@@ -47,6 +51,37 @@ pub enum FixPlan {
         /// The conversion is a method (`.as_uvec2()`).
         method: bool,
     },
+    /// Each `E - 1` → `E`, and, for a bare index, `center` →
+    /// `(center + 0.5)`; `index` and `extent` name them in the message.
+    DropMinusOne {
+        edits: Vec<MinusOneEdit>,
+        center: Option<Span>,
+        index: String,
+        extent: String,
+    },
+    /// `conversion` (of the integer `quotient`) → the numerator and the
+    /// denominator converted the same way, divided.
+    DivideInFloat { conversion: Span, quotient: Span },
+}
+
+/// A marker the caller replaces by the source text of `s` (messages and
+/// notes quote the code as written).
+pub fn text_of(s: Span) -> String {
+    format!("{{text:{}:{}}}", s.start, s.end)
+}
+
+/// [`text_of`] an operand, with the grouping parentheses around it.
+pub fn operand_text(s: Span) -> String {
+    format!("{{operand:{}:{}}}", s.start, s.end)
+}
+
+/// How one `E - 1` becomes `E`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MinusOneEdit {
+    /// `E - 1` is written here: keep its left operand.
+    Sub(Span),
+    /// A read of a local holding `E - 1`: write `E` (the text at `extent`).
+    Read { read: Span, extent: Span },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -341,4 +376,175 @@ impl Q<'_> {
             })
             .collect()
     }
+}
+
+/// A divisor or factor `E - 1`: the extent `E`, and how the fix turns it
+/// into `E`.
+#[derive(Clone, Debug)]
+pub(crate) struct MinusOne {
+    /// The value `E`.
+    pub(crate) extent: ValueId,
+    /// The span whose text becomes `E`'s text (the `E - 1` itself, or the
+    /// read of a local holding it); `None` when no plain edit does it
+    /// (a `let` that converts its minus one).
+    pub(crate) edit: Option<MinusOneEdit>,
+}
+
+impl Q<'_> {
+    /// `E - 1`, `(E - 1) as f32`, `f32(E) - 1.0`, `vec2<f32>(dims - 1u)`,
+    /// or a local holding `E - 1` (`let wm1 = w - 1`).
+    pub(crate) fn minus_one(&self, d: ValueId) -> Option<MinusOne> {
+        let mut v = d;
+        let mut read: Option<ValueId> = None;
+        let mut converted_after_read = false;
+        for _ in 0..8 {
+            match self.op(v) {
+                Op::Cast(x) | Op::Unary(UnOp::Deref, x) => {
+                    converted_after_read |= read.is_some();
+                    v = *x;
+                }
+                Op::Call(_, args)
+                    if matches!(self.effect(v), Some(Effect::Convert | Effect::Unwrap))
+                        && !args.is_empty() =>
+                {
+                    converted_after_read |= read.is_some();
+                    v = args[0];
+                }
+                Op::Use(x) => {
+                    read.get_or_insert(v);
+                    v = *x;
+                }
+                Op::Binary(BinOp::Sub, e, one) if self.is_one(*one) => {
+                    let e = *e;
+                    let edit = match read {
+                        None => Some(MinusOneEdit::Sub(self.f.values[v].span)),
+                        Some(r) if !converted_after_read && self.is_atom(e) => {
+                            Some(MinusOneEdit::Read {
+                                read: self.f.values[r].span,
+                                extent: self.f.values[e].span,
+                            })
+                        }
+                        Some(_) => None,
+                    };
+                    return Some(MinusOne { extent: e, edit });
+                }
+                _ => return None,
+            }
+        }
+        None
+    }
+
+    /// An integer parameter named like a pixel coordinate (`fn f(x: u32,
+    /// width: u32)`), read at `v` (converted or not): nothing but its name
+    /// says it is a pixel index, so findings on it get no safe fix.
+    pub(crate) fn named_parameter_index(&self, v: ValueId) -> Option<Index> {
+        let mut x = v;
+        let mut float = false;
+        for _ in 0..4 {
+            match self.op(x) {
+                Op::Cast(y) => {
+                    float |= self.f.values[x].ty.is_float();
+                    x = *y;
+                }
+                Op::Use(y) | Op::Unary(UnOp::Deref, y) => x = *y,
+                _ => break,
+            }
+        }
+        let Op::Param(n) = self.op(x) else {
+            return None;
+        };
+        let p = &self.f.params[*n];
+        if !p.ty.is_int()
+            || !names::is_pixel_index_name(&p.name)
+            || names::is_counter_name(&p.name)
+            || !matches!(self.facts.facts[x], Fact::Unknown)
+        {
+            return None;
+        }
+        Some(Index {
+            extent: None,
+            offset: Offset::Exact(0.0),
+            root: x,
+            float,
+            width: p.ty.width.max(1),
+            pixel: Pixelness::Counter,
+            evidence: vec![Evidence {
+                span: p.span,
+                message: format!(
+                    "`{}` is an integer parameter named like a pixel coordinate",
+                    p.name
+                ),
+            }],
+        })
+    }
+
+    /// `1`, `1.0`, `1u`, a splat of ones.
+    pub(crate) fn is_one(&self, v: ValueId) -> bool {
+        match self.op(v) {
+            Op::Const(c) => *c == 1.0,
+            Op::Use(x) | Op::Cast(x) => self.is_one(*x),
+            Op::Construct(parts) => !parts.is_empty() && parts.iter().all(|p| self.is_one(*p)),
+            Op::Global(g) => g.ends_with("::ONE"),
+            Op::Call(_, args) if self.effect(v) == Some(Effect::Splat) => {
+                args.len() == 1 && self.is_one(args[0])
+            }
+            _ => false,
+        }
+    }
+
+    /// A value whose text can stand alone in place of `E - 1`: a local, a
+    /// field, a call, a constant.
+    pub(crate) fn is_atom(&self, v: ValueId) -> bool {
+        matches!(
+            self.op(v),
+            Op::Use(_) | Op::Param(_) | Op::Global(_) | Op::Field(..) | Op::Call(..) | Op::Const(_)
+        )
+    }
+
+    /// The names an extent goes by, for the weak priors: the local's name,
+    /// the fields read (`params.resolution.x`: `resolution`), a constant's
+    /// last segment.
+    pub(crate) fn extent_names(&self, v: ValueId) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut v = v;
+        for _ in 0..6 {
+            if let Some(n) = &self.f.values[v].name {
+                out.push(n.clone());
+            }
+            match self.op(v) {
+                Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Deref, x) | Op::Index(x, _) => v = *x,
+                Op::Field(b, name) => {
+                    if !is_axis_component(name) {
+                        out.push(name.clone());
+                    }
+                    v = *b;
+                }
+                Op::Param(n) => {
+                    out.push(self.f.params[*n].name.clone());
+                    break;
+                }
+                Op::Global(g) => {
+                    out.push(g.rsplit("::").next().unwrap_or(g).to_string());
+                    break;
+                }
+                _ => break,
+            }
+        }
+        out
+    }
+
+    /// The code gives `key` the role of an extent: an image or texture
+    /// dimension, or the end of a loop over pixels.
+    pub(crate) fn proven_extent(&self, key: crate::facts::Key) -> bool {
+        self.facts.api_extents.contains(&key)
+            || self
+                .facts
+                .facts
+                .iter()
+                .any(|f| matches!(f, Fact::Index(i) if i.extent == Some(key) && self.is_pixel(i)))
+    }
+}
+
+fn is_axis_component(name: &str) -> bool {
+    matches!(name, "x" | "y" | "z" | "0" | "1" | "2" | "xy" | "zw")
 }

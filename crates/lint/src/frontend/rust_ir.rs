@@ -978,6 +978,8 @@ impl Lowerer<'_> {
                     Some(Callee::Path(self.resolve_path(&p.path)))
                 }
             }
+            // `<R as NumCast>::from(y)`: the trait's function.
+            syn::Expr::Path(p) => Some(Callee::Path(self.resolve_path(&p.path))),
             _ => None,
         };
         let mut args = Vec::new();

@@ -1,7 +1,7 @@
 //! Findings of the dataflow queries (`halfpixel_flow::query`) as
 //! diagnostics, and their fix plans spelled in the file's language.
 
-use halfpixel_flow::query::{Finding, FixPlan};
+use halfpixel_flow::query::{Finding, FixPlan, MinusOneEdit};
 
 use crate::diagnostic::{Applicability, Diagnostic, Edit, Fix, Level};
 use crate::source::{Language, SourceFile, Span};
@@ -156,10 +156,226 @@ pub fn spell(
             };
             Some((format!("clamp to `{extent_text} - 1`"), edits))
         }
+        FixPlan::DropMinusOne {
+            edits,
+            center,
+            index,
+            extent,
+        } => {
+            let mut out = Vec::new();
+            for e in edits {
+                out.push(match e {
+                    MinusOneEdit::Sub(s) => {
+                        let e = left_of_minus(text(*s));
+                        drop_minus_one(&source.text, span(*s), e)
+                    }
+                    MinusOneEdit::Read { read, extent } => Edit {
+                        span: span(*read),
+                        replacement: text(*extent).to_string(),
+                    },
+                });
+            }
+            let message = match center {
+                Some(c) => {
+                    out.extend(super::wrap_plus_half(span(*c)));
+                    format!("divide the pixel center `({index} + 0.5)` by `{extent}`")
+                }
+                None => format!("divide by `{extent}`"),
+            };
+            Some((message, out))
+        }
+        FixPlan::DivideInFloat {
+            conversion,
+            quotient,
+        } => Some((
+            "convert both operands before dividing".to_string(),
+            vec![divide_in_float(
+                &source.text,
+                span(*conversion),
+                span(*quotient),
+            )?],
+        )),
     }
 }
 
+/// `E` of the text `E - 1`.
+fn left_of_minus(text: &str) -> &str {
+    let mut depth = 0i32;
+    let mut at = None;
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' | '[' | '<' => depth += 1,
+            ')' | ']' | '>' => depth -= 1,
+            '-' if depth == 0 => at = Some(i),
+            _ => {}
+        }
+    }
+    at.map_or(text, |i| text[..i].trim_end())
+}
+
+/// `E - 1` → `E`, and the grouping parentheses around it go too where `E`
+/// stands alone (`(w - 1) as f32` → `w as f32`) or is a cast that is a
+/// factor (`x / (w as f32 - 1.0)` → `x / w as f32`). A call's parentheses
+/// (`f32(dims.x - 1u)`) stay.
+fn drop_minus_one(text: &str, at: Span, extent: &str) -> Edit {
+    let before = text[..at.start].trim_end();
+    let after = text[at.end..].trim_start();
+    if before.ends_with('(') && after.starts_with(')') {
+        let outside = before[..before.len() - 1].trim_end();
+        let call = outside
+            .chars()
+            .last()
+            .is_some_and(|c| c.is_alphanumeric() || matches!(c, '_' | '>' | ']' | ')'));
+        let cast = extent.contains(" as ");
+        let factor = outside.ends_with(['*', '/'])
+            || text[at.end..].trim_start()[1..]
+                .trim_start()
+                .starts_with(['*', '/']);
+        if !call && (is_atom(extent) || (cast && factor)) {
+            let open = text[..at.start].rfind('(').unwrap_or(at.start);
+            let close = at.end + text[at.end..].find(')').map_or(0, |i| i + 1);
+            return Edit {
+                span: Span::new(open, close),
+                replacement: extent.to_string(),
+            };
+        }
+    }
+    Edit {
+        span: at,
+        replacement: extent.to_string(),
+    }
+}
+
+/// The span widened over the grouping parentheses right around it (not a
+/// call's), and over the closing parentheses its text leaves open.
+fn grouped(text: &str, s: Span) -> Span {
+    let mut g = s;
+    let open = |t: &str| t.matches('(').count() as isize - t.matches(')').count() as isize;
+    while open(&text[g.start..g.end]) > 0 {
+        let after = text[g.end..].trim_start();
+        if !after.starts_with(')') {
+            break;
+        }
+        g.end = text.len() - after.len() + 1;
+    }
+    loop {
+        let before = text[..g.start].trim_end();
+        let after = text[g.end..].trim_start();
+        if !(before.ends_with('(') && after.starts_with(')')) {
+            break;
+        }
+        let call = before[..before.len() - 1]
+            .trim_end()
+            .chars()
+            .last()
+            .is_some_and(|c| c.is_alphanumeric() || matches!(c, '_' | '>'));
+        if call {
+            break;
+        }
+        g = Span::new(before.len() - 1, text.len() - after.len() + 1);
+    }
+    g
+}
+
+/// `(a)` → `a`, as often as it is wrapped whole.
+fn unwrapped(mut t: &str) -> &str {
+    loop {
+        t = t.trim();
+        let Some(inner) = t.strip_prefix('(').and_then(|x| x.strip_suffix(')')) else {
+            return t;
+        };
+        // `(a) / (b)` is not wrapped whole.
+        let mut depth = 0i32;
+        let whole = inner.chars().all(|c| {
+            match c {
+                '(' => depth += 1,
+                ')' => depth -= 1,
+                _ => {}
+            }
+            depth >= 0
+        });
+        if !whole {
+            return t;
+        }
+        t = inner;
+    }
+}
+
+/// `a / b` split at its last top-level `/`.
+fn split_quotient(t: &str) -> Option<(&str, &str)> {
+    let mut depth = 0i32;
+    let mut at = None;
+    for (i, c) in t.char_indices() {
+        match c {
+            '(' | '[' | '<' => depth += 1,
+            ')' | ']' | '>' => depth -= 1,
+            '/' if depth == 0 => at = Some(i),
+            _ => {}
+        }
+    }
+    let i = at?;
+    Some((t[..i].trim(), t[i + 1..].trim()))
+}
+
+/// `(x / w) as f32` → `x as f32 / w as f32`, `f32::from(x / w)` →
+/// `f32::from(x) / f32::from(w)`: the conversion as written, around each
+/// operand; parentheses where an operand or the new quotient would bind
+/// differently.
+fn divide_in_float(text: &str, conversion: Span, quotient: Span) -> Option<Edit> {
+    let g = grouped(text, quotient);
+    let whole = Span::new(conversion.start.min(g.start), conversion.end.max(g.end));
+    let prefix = &text[whole.start..g.start];
+    let suffix = &text[g.end..whole.end];
+    let is_as = prefix.is_empty() && suffix.trim_start().starts_with("as ");
+    let is_call = prefix.ends_with('(') && suffix == ")";
+    let is_method = prefix.is_empty() && suffix.starts_with('.') && suffix.ends_with("()");
+    if !(is_as || is_call || is_method) {
+        return None;
+    }
+    let (num, den) = split_quotient(unwrapped(&text[g.start..g.end]))?;
+    let operand = |t: &str| {
+        if is_call {
+            format!("{prefix}{}{suffix}", unwrapped(t))
+        } else if is_atom(t) {
+            format!("{prefix}{t}{suffix}")
+        } else {
+            format!("{prefix}({}){suffix}", unwrapped(t))
+        }
+    };
+    let mut replacement = format!("{} / {}", operand(num), operand(den));
+    let before = text[..whole.start].trim_end();
+    let after = text[whole.end..].trim_start();
+    let tight = before.ends_with(['/', '%', '!', '&'])
+        || after.starts_with(['.', '['])
+        || after.starts_with("as ");
+    if tight {
+        replacement = format!("({replacement})");
+    }
+    Some(Edit {
+        span: whole,
+        replacement,
+    })
+}
+
+/// A path, field, call or literal: text that binds tighter than any
+/// operator around it.
+fn is_atom(text: &str) -> bool {
+    let mut depth = 0i32;
+    for c in text.chars() {
+        match c {
+            '(' | '[' | '<' => depth += 1,
+            ')' | ']' | '>' => depth -= 1,
+            c if depth == 0 && !(c.is_alphanumeric() || matches!(c, '_' | '.' | ':')) => {
+                return false
+            }
+            _ => {}
+        }
+    }
+    !text.is_empty()
+}
+
 /// `{text:S:E}` → the source text of the byte range `S..E`;
+/// `{operand:S:E}` → the same with its grouping parentheses;
 /// `{inner:S:E}` → the argument of the conversion there (`dims` of
 /// `vec2<f32>(dims)`).
 fn fill_texts(message: &str, source: &SourceFile) -> String {
@@ -176,6 +392,10 @@ fn fill_texts(message: &str, source: &SourceFile) -> String {
             let text = source.text.get(s..e)?;
             let text = match kind {
                 "text" => text,
+                "operand" => {
+                    let g = grouped(&source.text, Span::new(s, e));
+                    source.text.get(g.start..g.end)?
+                }
                 "inner" => text
                     .split_once('(')
                     .and_then(|(_, t)| t.strip_suffix(')'))

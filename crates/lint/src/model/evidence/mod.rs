@@ -133,12 +133,6 @@ impl<'a> Analysis<'a> {
         }
     }
 
-    /// Does the project configure any names (whose use the analysis records)?
-    fn names_configured(&self) -> bool {
-        self.hints
-            .is_some_and(|h| !h.names.extents.is_empty() || !h.names.pixel_indices.is_empty())
-    }
-
     /// A configured extent name (recorded as used at `span`).
     fn hinted_extent(&self, name: &str, span: Span) -> bool {
         self.hints

@@ -8,36 +8,6 @@ pub(super) fn is_splat(name: &str) -> bool {
     name.ends_with("splat")
 }
 
-/// A two-component point: a pair or a vector constructor of two.
-pub(super) fn is_point(name: &str, args: &[ExprId]) -> bool {
-    args.len() == 2 && (name == "(tuple)" || is_vector_constructor(name))
-}
-
-/// A function or method that rounds, clamps or converts a value rather than
-/// evaluating a function of it (`floor`, `min`, `as_uvec2`, `try_into`).
-pub fn is_conversion_fn(name: &str) -> bool {
-    let last = name.rsplit("::").next().unwrap_or(name);
-    matches!(
-        last,
-        "floor"
-            | "ceil"
-            | "round"
-            | "trunc"
-            | "min"
-            | "max"
-            | "clamp"
-            | "abs"
-            | "into"
-            | "from"
-            | "try_from"
-            | "try_into"
-            | "unwrap"
-            | "expect"
-            | "clone"
-    ) || last.starts_with("as_")
-        || last.starts_with("to_")
-}
-
 pub fn is_vector_constructor(name: &str) -> bool {
     let last = last_segment(name);
     matches!(

@@ -17,11 +17,6 @@ pub(super) struct Tables {
     tree: OnceCell<Option<Tree>>,
     /// Answers of [`super::Analysis::unknown_term_at`].
     pub(super) unknown_terms: RefCell<HashMap<TermWalk, Option<ExprId>>>,
-    /// Reads of pixel indices, for [`super::Analysis::names_another_index`].
-    pub(super) index_reads: OnceCell<Reads>,
-    /// The bindings of pixel loops and builtins whose first use is a pixel
-    /// index, in declaration order.
-    pub(super) pixel_axes: OnceCell<Vec<BindingId>>,
     product_roots: OnceCell<Option<Vec<ExprId>>>,
 }
 
@@ -127,57 +122,12 @@ impl Tree {
         self.pre[id]..self.pre[id] + self.size[id]
     }
 
-    pub(super) fn pre(&self, id: ExprId) -> u32 {
-        self.pre[id]
-    }
-
     /// Does the subtree of `id` read `b`?
     pub(super) fn reads(&self, id: ExprId, b: BindingId) -> bool {
         let Some(reads) = self.reads.get(b) else {
             return false;
         };
         first_in(reads, self.range(id)).is_some()
-    }
-}
-
-/// Some reads of bindings, by pre-order position, for asking whether a
-/// subtree reads one other than a given binding.
-pub(super) struct Reads {
-    /// `(position, binding)`, ascending by position.
-    at: Vec<(u32, BindingId)>,
-    /// For each entry, the first entry from it on with another binding.
-    next_other: Vec<usize>,
-}
-
-impl Reads {
-    pub(super) fn new(mut at: Vec<(u32, BindingId)>) -> Reads {
-        at.sort_unstable();
-        let mut next_other = vec![at.len(); at.len()];
-        for i in (0..at.len()).rev() {
-            next_other[i] = match at.get(i + 1) {
-                Some(&(_, b)) if b != at[i].1 => i + 1,
-                Some(_) => next_other[i + 1],
-                None => at.len(),
-            };
-        }
-        Reads { at, next_other }
-    }
-
-    /// Does a read at a position in `range` read a binding other than `b`?
-    pub(super) fn other_than(&self, range: std::ops::Range<u32>, b: BindingId) -> bool {
-        let i = self.at.partition_point(|&(p, _)| p < range.start);
-        let Some(&(p, first)) = self.at.get(i) else {
-            return false;
-        };
-        if p >= range.end {
-            return false;
-        }
-        if first != b {
-            return true;
-        }
-        self.at
-            .get(self.next_other[i])
-            .is_some_and(|&(p, _)| p < range.end)
     }
 }
 
@@ -235,10 +185,6 @@ mod tests {
                         })
                         .collect();
                     assert_eq!(a.lets_initialized_with(id), lets.as_slice());
-                    for index in 0..f.bindings.len() {
-                        let walked = a.reads_any(id, |b, e| b != index && a.index(e).is_some());
-                        assert_eq!(a.names_another_index(id, index), walked);
-                    }
                 }
             }
         }
