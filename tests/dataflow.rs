@@ -849,3 +849,113 @@ pub fn f(functions: &[u32], width: f32) -> Vec<f32> {
         &[],
     );
 }
+
+#[test]
+fn a_wgsl_helper_gets_the_invocation_id_and_the_dimensions_from_its_caller() {
+    let text = "@group(0) @binding(0) var output: texture_storage_2d<rgba8unorm, write>;
+fn shade(p: vec2<u32>, n: vec2<u32>) -> vec4<f32> {
+    let uv = vec2<f32>(p) / vec2<f32>(n);
+    return vec4<f32>(uv, 0.0, 1.0);
+}
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    textureStore(output, vec2<i32>(gid.xy), shade(gid.xy, textureDimensions(output)));
+}
+";
+    assert_eq!(findings(Language::Wgsl, text), ["3:missing-half-offset"]);
+    // Another caller passes something else: `n` is no longer an extent.
+    let two_callers = text.replace(
+        "    textureStore(output, vec2<i32>(gid.xy), shade(gid.xy, textureDimensions(output)));",
+        "    textureStore(output, vec2<i32>(gid.xy), shade(gid.xy, textureDimensions(output)));
+    textureStore(output, vec2<i32>(gid.xy), shade(gid.xy, vec2<u32>(7u, 9u)));",
+    );
+    assert_eq!(findings(Language::Wgsl, &two_callers), Vec::<String>::new());
+}
+
+#[test]
+fn integer_vertex_attributes_are_not_pixel_indices() {
+    let text = "struct P { size: vec2<u32> }
+@group(0) @binding(0) var<uniform> params: P;
+@vertex
+fn vs(@location(0) x: vec2<i32>) -> @builtin(position) vec4<f32> {
+    let p = vec2<f32>(x) / vec2<f32>(params.size);
+    return vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0);
+}
+";
+    assert_eq!(findings(Language::Wgsl, text), Vec::<String>::new());
+}
+
+#[test]
+fn an_index_over_another_bound_is_not_normalized_by_a_width() {
+    check(
+        "pub fn f(out: &mut Vec<f32>, cols: u32, width: u32) {
+    for x in 0..cols {
+        out.push(x as f32 / width as f32);
+    }
+}",
+        &[],
+    );
+}
+
+#[test]
+fn the_top_edge_of_a_row_is_an_edge() {
+    check(
+        "pub fn row_top(y: u32, total: f32, height: u32) -> f32 {
+    y as f32 * total / height as f32
+}
+pub fn tops(height: u32, total: f32) -> Vec<f32> {
+    (0..height).map(|y| y as f32 * total / height as f32).collect()
+}",
+        &[],
+    );
+}
+
+#[test]
+fn a_divisor_tied_to_its_index_by_a_name_alone_gets_an_unsafe_fix() {
+    let safe_fix = |text: &str| {
+        let source = SourceFile::new("probe.rs", Language::Rust, text);
+        let report = lint(&source, &RuleFilter::default());
+        assert_eq!(report.diagnostics.len(), 1, "{:?}", report.diagnostics);
+        report.diagnostics[0].fix.as_ref().map(|f| f.applicability)
+            == Some(halfpixel::diagnostic::Applicability::Safe)
+    };
+    // Two integer parameters: only their names say index and extent.
+    assert!(!safe_fix(
+        "pub fn f(x: u32, width: u32) -> f32 {
+    x as f32 / width as f32
+}"
+    ));
+    // A counter over its bound, where only the bound is named like a side.
+    assert!(!safe_fix(
+        "pub fn f(out: &mut Vec<f32>, width: u32) {
+    for i in 0..width {
+        out.push(i as f32 / width as f32);
+    }
+}"
+    ));
+    // The image's own width: the code says so.
+    assert!(safe_fix(
+        "pub fn f(img: &image::GrayImage, out: &mut Vec<f32>) {
+    for i in 0..img.width() {
+        out.push(i as f32 / img.width() as f32);
+    }
+}"
+    ));
+}
+
+#[test]
+fn a_centered_form_is_normalized_by_one_side_of_its_own_extent() {
+    let text = "@group(0) @binding(0) var output: texture_storage_2d<rgba8unorm, write>;
+@group(0) @binding(1) var other: texture_2d<f32>;
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let res = vec2<f32>(textureDimensions(output));
+    let o = vec2<f32>(textureDimensions(other));
+    let a = (2.0 * vec2<f32>(gid.xy) - res) / res.y;
+    let b = (2.0 * vec2<f32>(gid.xy) - o) / res.y;
+    textureStore(output, vec2<i32>(gid.xy), vec4<f32>(a, b));
+}
+";
+    // `b` centers on another texture's extent than it divides by.
+    assert_eq!(findings(Language::Wgsl, text), ["7:missing-half-offset"]);
+}

@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // Compute shaders that turn an invocation id into UV or NDC.
 struct Params {
     resolution: vec2<u32>,

@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // Procedural images: UVs of every pixel.
 use image::{Rgb, RgbImage};
 

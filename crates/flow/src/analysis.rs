@@ -157,6 +157,11 @@ pub fn analyze(m: &Module) -> ModuleFacts {
         .iter()
         .map(|f| vec![None; f.params.len()])
         .collect();
+    let mut extent_params: Vec<Vec<bool>> = m
+        .functions
+        .iter()
+        .map(|f| vec![false; f.params.len()])
+        .collect();
     let mut result = Vec::new();
     // Callers' facts seed callees' parameters: a few rounds reach helpers
     // of helpers.
@@ -173,6 +178,7 @@ pub fn analyze(m: &Module) -> ModuleFacts {
                     interner: &mut interner,
                     summaries: &random,
                     seeds: &seeds[id],
+                    extent_params: &extent_params[id],
                     facts: vec![Fact::Unknown; f.values.len()],
                     keys: vec![0; f.values.len()],
                     users: users(f),
@@ -190,10 +196,12 @@ pub fn analyze(m: &Module) -> ModuleFacts {
             }
         }
         let next = call_site_seeds(m, &result);
-        if next == seeds || round == 2 {
+        let next_extents = call_site_extents(m, &result);
+        if (next == seeds && next_extents == extent_params) || round == 2 {
             break;
         }
         seeds = next;
+        extent_params = next_extents;
     }
     ModuleFacts { functions: result }
 }
@@ -328,6 +336,36 @@ fn call_site_seeds(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<Option<Fact>>
         .collect()
 }
 
+/// The parameters every caller passes an image or texture dimension
+/// (`shade(gid.xy, textureDimensions(t))`): extents in the callee too.
+fn call_site_extents(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<bool>> {
+    let mut seen: Vec<Vec<Option<bool>>> = m
+        .functions
+        .iter()
+        .map(|f| vec![None; f.params.len()])
+        .collect();
+    for (caller, f) in m.functions.iter().enumerate() {
+        let ff = &facts[caller];
+        for v in &f.values {
+            let Op::Call(Callee::Local(callee), args) = &v.op else {
+                continue;
+            };
+            let Some(slots) = seen.get_mut(*callee) else {
+                continue;
+            };
+            for (i, slot) in slots.iter_mut().enumerate() {
+                let passed = args
+                    .get(i)
+                    .is_some_and(|a| ff.api_extents.contains(&ff.keys[*a]));
+                *slot = Some(slot.unwrap_or(true) && passed);
+            }
+        }
+    }
+    seen.into_iter()
+        .map(|s| s.into_iter().map(|x| x == Some(true)).collect())
+        .collect()
+}
+
 /// An extent that names a parameter slot of the callee, until the callee's
 /// analysis turns it into that parameter's key.
 const PARAM_SLOT: Key = 1 << 31;
@@ -353,6 +391,7 @@ struct Analyzer<'a> {
     interner: &'a mut Interner,
     summaries: &'a [Option<Summary>],
     seeds: &'a [Option<Fact>],
+    extent_params: &'a [bool],
     facts: Vec<Fact>,
     keys: Vec<Key>,
     users: Vec<Vec<ValueId>>,
@@ -431,6 +470,10 @@ impl Analyzer<'_> {
             Op::Param(n) => KeyNode::Param(self.fid, n),
             Op::Global(g) => KeyNode::Global(g),
             Op::Const(c) => KeyNode::Const(c.to_bits()),
+            // A splat of a constant is that constant (`vec2<f32>(64.0)`).
+            Op::Construct(_) if self.const_of(v).is_some() => {
+                KeyNode::Const(self.const_of(v).unwrap_or(0.0).to_bits())
+            }
             Op::Cast(x) | Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => {
                 return self.keys[x]
             }
@@ -529,6 +572,11 @@ impl Analyzer<'_> {
             _ => KeyNode::Unique(self.fid, v),
         };
         let k = self.interner.key(node);
+        if let Op::Param(n) = self.op(v) {
+            if self.extent_params.get(*n) == Some(&true) {
+                self.api_extents.insert(k);
+            }
+        }
         // A field of an API extent (`textureDimensions(t).x`, `size.x`), or
         // one a library's layout makes a size (`view.viewport.zw`).
         if let Op::Field(b, name) = self.op(v) {
@@ -762,6 +810,22 @@ impl Analyzer<'_> {
         let cb = self.const_of(b);
         match op {
             BinOp::Add | BinOp::Sub => {
+                // `wid.xy * 8u + lid.xy`: a tile's origin plus the index in it.
+                if op == BinOp::Add {
+                    for (x, fy) in [(a, &fb), (b, &fa)] {
+                        if let (Some(origin), Fact::Index(j)) = (self.tile_origin(x), fy) {
+                            if is_invocation_index(j) {
+                                let mut evidence = origin.evidence;
+                                evidence.extend(j.evidence.iter().cloned());
+                                return Fact::Index(Index {
+                                    root: v,
+                                    evidence,
+                                    ..j.clone()
+                                });
+                            }
+                        }
+                    }
+                }
                 let sign = if op == BinOp::Add { 1.0 } else { -1.0 };
                 let offset_of = |f: &Fact, c: Option<f64>| -> Option<Offset> {
                     match (f, c) {
@@ -840,15 +904,22 @@ impl Analyzer<'_> {
                 }
                 // `x * src_w / dst_w`: the index scaled, over its extent.
                 if let Op::Binary(BinOp::Mul, p, q) = self.op(a).clone() {
-                    for (idx, _) in [(p, q), (q, p)] {
+                    for (idx, other) in [(p, q), (q, p)] {
                         if let Fact::Index(i) = self.facts[idx].clone() {
                             let block = self.f.values[v].block;
-                            if self.extent_of_index_at(&i, idx, block) == Some(self.keys[b]) {
+                            // `2.0 * x / w`: a constant factor is no other grid.
+                            let scaled = !(i.float && self.const_of(other).is_some());
+                            let over_api = !scaled
+                                && i.extent.is_none()
+                                && self.api_extents.contains(&self.keys[b]);
+                            if over_api
+                                || self.extent_of_index_at(&i, idx, block) == Some(self.keys[b])
+                            {
                                 return Fact::Normalized {
                                     index: i,
                                     numerator: idx,
                                     divisor: self.span(b),
-                                    scaled: true,
+                                    scaled,
                                 };
                             }
                         }
@@ -870,7 +941,7 @@ impl Analyzer<'_> {
                     if let (Fact::Index(i), Fact::PerExtent { extent, span }) = (fx, fy) {
                         let block = self.f.values[v].block;
                         if i.float && self.extent_of_index_at(i, x, block) == Some(*extent) {
-                            let scaled = !matches!(self.op(y), Op::Binary(BinOp::Div, n, _) if self.const_of(*n) == Some(1.0));
+                            let scaled = !matches!(self.op(strip_use(self.f, y)), Op::Binary(BinOp::Div, n, _) if self.const_of(*n) == Some(1.0));
                             return Fact::Normalized {
                                 index: i.clone(),
                                 numerator: x,
@@ -902,6 +973,24 @@ impl Analyzer<'_> {
                 Fact::Unknown
             }
             BinOp::BitAnd => {
+                // `x & (size - 1)`: wrapped into a power-of-two extent `size`.
+                if let (Fact::Index(i), Op::Binary(BinOp::Sub, e, one)) =
+                    (&fa, self.op(strip_use(self.f, b)).clone())
+                {
+                    if !i.float && self.const_of(one) == Some(1.0) {
+                        let mut evidence = i.evidence.clone();
+                        evidence.push(Evidence {
+                            span: self.span(v),
+                            message: "wrapped with a mask here".to_string(),
+                        });
+                        return Fact::Index(Index {
+                            extent: Some(self.keys[e]),
+                            root: v,
+                            evidence,
+                            ..i.clone()
+                        });
+                    }
+                }
                 // `x & mask`: an index wrapped into a power-of-two tile.
                 if let (Fact::Index(i), Some(m)) = (&fa, cb) {
                     if m >= 1.0 && (m + 1.0).log2().fract() == 0.0 {
@@ -949,6 +1038,26 @@ impl Analyzer<'_> {
             halved: (self.f.values[e].ty.is_float() && self.span(v).contains(self.span(e)))
                 .then(|| self.span(e)),
         }
+    }
+
+    /// `wid.xy * 8u`: an invocation index times a whole tile size.
+    fn tile_origin(&self, x: ValueId) -> Option<Index> {
+        let Op::Binary(BinOp::Mul, p, q) = self.op(strip_use(self.f, x)) else {
+            return None;
+        };
+        [(*p, *q), (*q, *p)]
+            .into_iter()
+            .find_map(|(i, k)| match &self.facts[i] {
+                Fact::Index(index)
+                    if is_invocation_index(index)
+                        && self
+                            .const_of(k)
+                            .is_some_and(|c| c >= 1.0 && c.fract() == 0.0) =>
+                {
+                    Some(index.clone())
+                }
+                _ => None,
+            })
     }
 
     /// The extent of index `i` (the value `v`) used in `block`: its own, or
@@ -1290,6 +1399,11 @@ impl Analyzer<'_> {
         }
         out
     }
+}
+
+/// An integer index of a shader invocation (no extent of its own yet).
+fn is_invocation_index(i: &Index) -> bool {
+    i.pixel == Pixelness::Proven && i.extent.is_none() && !i.float && i.offset == Offset::Exact(0.0)
 }
 
 /// The value a read of a local stands for.

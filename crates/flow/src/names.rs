@@ -141,6 +141,22 @@ pub fn is_counter_name(name: &str) -> bool {
     })
 }
 
+/// Names a project's configuration adds (`[names]` in `halfpixel.toml`),
+/// matched whole. A finding they decide never gets a safe fix.
+#[derive(Clone, Debug, Default)]
+pub struct Configured {
+    pub extents: Vec<String>,
+    pub pixel_indices: Vec<String>,
+}
+
+/// `width`, `image_height`, `canvasWidth`: named like an image's side, a
+/// prior strong enough to tip a counter over that very bound.
+pub fn is_image_side_name(name: &str) -> bool {
+    words(name)
+        .iter()
+        .any(|w| matches!(w.as_str(), "width" | "height"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

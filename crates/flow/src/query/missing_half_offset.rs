@@ -1,78 +1,163 @@
 //! `missing-half-offset`: an integer pixel index normalized by its extent
 //! (or scaled to another grid's pixel) without the half.
 
+use std::collections::{HashMap, HashSet};
+
 use super::{Finding, FixPlan, Q};
-use crate::analysis::ModuleFacts;
-use crate::facts::{Evidence, Fact, Offset};
+use crate::analysis::{strip_use, ModuleFacts};
+use crate::api::Effect;
+use crate::facts::{Evidence, Fact, Index, Key, Offset, Pixelness};
 use crate::ir::*;
+use crate::names;
 
 const NOTE_SCALE: &str = "for an extent of 1000: pixel 0 maps to 0.000 and pixel 999 to 0.999; pixel centers should map to 0.0005..0.9995";
+const NOTE_RESAMPLE: &str =
+    "half-pixel resampling maps output centers to input centers: `(x + 0.5) * in / out - 0.5`";
+const NOTE_CENTERED: &str = "measured from the image's center, pixel 0 and the last pixel are not symmetric: the image is shifted by half a pixel";
+
+/// How a candidate's divisor is known to be its index's extent.
+#[derive(Clone, Copy, PartialEq)]
+enum Tie {
+    /// By value: the index runs over the divisor (or an API says it is an
+    /// image dimension).
+    Value,
+    /// Only the divisor's name says it is an extent.
+    Name,
+}
+
+struct Candidate {
+    index: Index,
+    /// The operand that is the index (where the half is added).
+    numerator: ValueId,
+    divisor: Span,
+    divisor_value: Option<ValueId>,
+    scaled: bool,
+    tie: Tie,
+    /// The mapped expression's own part, for a finding whose index is
+    /// defined elsewhere.
+    mapped: Span,
+    message: String,
+    note: &'static str,
+}
 
 /// `missing-half-offset`: an integer pixel index normalized by its extent
 /// (or scaled to another grid's pixel) without the half.
-pub fn missing_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
+pub fn missing_half_offset(
+    m: &Module,
+    facts: &ModuleFacts,
+    configured: &names::Configured,
+) -> Vec<Finding> {
     let mut out = Vec::new();
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
         let far_edges = q.far_edges();
+        let edge_sums = q.edge_sums();
+        let fields = q.field_keys();
         for block in &f.blocks {
             for &v in &block.values {
-                // The mapping itself, not the reads of the local holding it.
-                let (
-                    Op::Binary(..),
-                    Fact::Normalized {
-                        index,
-                        numerator,
-                        divisor,
-                        scaled,
-                    },
-                ) = (&f.values[v].op, &ff.facts[v])
-                else {
+                let Some(c) = q.normalized(v, &fields).or_else(|| q.centered(v, &fields)) else {
                     continue;
                 };
+                let index = &c.index;
                 let proven = q.is_pixel(index);
-                if index.offset != Offset::Exact(0.0)
-                    || !(proven || q.named_pixel(index, q.divisor_value(v)))
-                {
+                let named_index = q.any_name(index.root, &names::is_pixel_index_name);
+                let named_extent = c
+                    .divisor_value
+                    .is_some_and(|d| q.any_name(d, &names::is_extent_name));
+                let image_side = c
+                    .divisor_value
+                    .is_some_and(|d| q.any_name(d, &names::is_image_side_name));
+                let decide = |named_index: bool, named_extent: bool| match c.tie {
+                    Tie::Value => proven || (named_index && named_extent) || image_side,
+                    Tie::Name => (proven || named_index) && named_extent,
+                };
+                let mut pixel = decide(named_index, named_extent);
+                // Only a configured name tips it: reported, never fixed safely.
+                let mut hinted = false;
+                let any_configured =
+                    !configured.extents.is_empty() || !configured.pixel_indices.is_empty();
+                if !pixel && any_configured {
+                    let index_hint = q.any_name(index.root, &|n| {
+                        configured.pixel_indices.iter().any(|c| c == n)
+                    });
+                    let extent_hint = c.divisor_value.is_some_and(|d| {
+                        q.any_name(d, &|n| configured.extents.iter().any(|c| c == n))
+                    });
+                    pixel = decide(named_index || index_hint, named_extent || extent_hint);
+                    hinted = pixel;
+                }
+                if index.offset != Offset::Exact(0.0) || !pixel {
                     continue;
                 }
+                let root_key = ff.keys[index.root];
+                let divisor_key = c.divisor_value.map(|d| ff.keys[d]);
                 if q.periodic(v, 0)
                     || far_edges.contains(&index.root)
+                    || divisor_key.is_some_and(|d| edge_sums.contains(&(root_key, d)))
                     || q.compensated(v, v, 0)
-                    || q.strides_past_extent(q.divisor_value(v))
+                    || q.strides_past_extent(c.divisor_value)
                 {
                     continue;
                 }
-                if *scaled && !q.picks_a_pixel(v, 0) {
+                if c.scaled && !q.picks_a_pixel(v, 0) || !c.scaled && q.quantized(v, 0) {
                     continue;
                 }
-                let name = q.name(index);
                 let mut labels = q.labels(index);
                 labels.push(Evidence {
-                    span: *divisor,
-                    message: if *scaled {
+                    span: c.divisor,
+                    message: if c.scaled {
                         "scaled by a factor over its extent here".to_string()
                     } else {
-                        "divided by its extent here".to_string()
+                        format!(
+                            "divided by the extent `{}` here",
+                            c.divisor_value
+                                .and_then(|d| q.name_of(d, 0))
+                                .unwrap_or_else(|| "{text}".to_string())
+                        )
                     },
                 });
                 let root_is_int =
                     f.values[index.root].ty.is_int() || !f.values[index.root].ty.is_float();
+                // A WGSL `let p = vec2<f32>(gid.xy)` is its reads: the finding
+                // goes on the mapping, the fix on `p`, which other reads share.
+                let at = f.values[c.numerator].span;
+                let (primary, shared) = if f.values[v].span.contains(at) {
+                    (at, false)
+                } else {
+                    labels.push(Evidence {
+                        span: at,
+                        message: "the index, converted here".to_string(),
+                    });
+                    (c.mapped, ff.users[c.numerator].len() > 1)
+                };
                 out.push(Finding {
                     rule: "missing-half-offset",
-                    message: if *scaled {
-                        format!("pixel index `{name}` is mapped to another grid without the half-pixel offset")
-                    } else {
-                        format!("pixel index `{name}` is normalized without the half-pixel offset")
-                    },
-                    primary: f.values[*numerator].span,
+                    message: c.message,
+                    primary,
                     primary_label: "this index is a pixel's left edge, not its center".to_string(),
                     labels,
-                    notes: vec![NOTE_SCALE.to_string()],
+                    notes: std::iter::once(if c.scaled {
+                        NOTE_RESAMPLE.to_string()
+                    } else if c.note == NOTE_SCALE {
+                        q.quantified(v).unwrap_or_else(|| NOTE_SCALE.to_string())
+                    } else {
+                        c.note.to_string()
+                    })
+                    .chain(hinted.then(|| {
+                        "the fix is unsafe: the evidence rests on a name from the configuration's [names]".to_string()
+                    }))
+                    .collect(),
                     fix: index.float.then_some(FixPlan::AddHalf {
-                        target: f.values[*numerator].span,
+                        target: f.values[c.numerator].span,
                     }),
-                    fix_is_safe: !*scaled && root_is_int && proven,
+                    // The divisor is the index's extent by value; a name
+                    // alone never makes the fix safe.
+                    fix_is_safe: !c.scaled
+                        && root_is_int
+                        && (proven || (named_index && named_extent))
+                        && c.tie == Tie::Value
+                        && !shared
+                        && !hinted,
                 });
             }
         }
@@ -100,4 +185,491 @@ pub fn periodic_normalizations(m: &Module, facts: &ModuleFacts) -> Vec<Span> {
         }
     }
     out
+}
+
+impl Q<'_> {
+    /// `v` maps an index by a divisor: as the analysis found it (`x / w`,
+    /// `x * (1 / w)`, `x * src / dst`), or an index without an extent of
+    /// its own (an invocation id, an enumerate count, an integer
+    /// parameter) divided by a divisor only its name calls an extent.
+    fn normalized(&self, v: ValueId, fields: &HashMap<(Key, String), Key>) -> Option<Candidate> {
+        let f = self.f;
+        let message = |name: String, scaled: bool| {
+            if scaled {
+                format!(
+                    "pixel index `{name}` is mapped to another grid without the half-pixel offset"
+                )
+            } else {
+                format!("pixel index `{name}` is normalized without the half-pixel offset")
+            }
+        };
+        if let (
+            Op::Binary(..),
+            Fact::Normalized {
+                index,
+                numerator,
+                divisor,
+                scaled,
+            },
+        ) = (self.op(v), &self.facts.facts[v])
+        {
+            return Some(Candidate {
+                message: message(self.name(index), *scaled),
+                index: index.clone(),
+                numerator: *numerator,
+                divisor: *divisor,
+                divisor_value: self.divisor_of(v),
+                scaled: *scaled,
+                tie: Tie::Value,
+                note: NOTE_SCALE,
+                mapped: self.mapped_operand(v),
+            });
+        }
+        // `f32(id.x) * inv_w` with `inv_w = 1.0 / f32(size.x)`.
+        if let Op::Binary(BinOp::Mul, a, b) = *self.op(v) {
+            for (x, y) in [(a, b), (b, a)] {
+                let (Fact::Index(i), Fact::PerExtent { span, .. }) =
+                    (&self.facts.facts[x], &self.facts.facts[y])
+                else {
+                    continue;
+                };
+                let reciprocal = matches!(self.op(strip_use(f, y)), Op::Binary(BinOp::Div, k, _) if self.const_value(*k) == Some(1.0));
+                if i.extent.is_some() || !i.float || !reciprocal {
+                    continue;
+                }
+                return Some(Candidate {
+                    message: message(self.name(i), false),
+                    index: i.clone(),
+                    numerator: x,
+                    divisor: *span,
+                    divisor_value: self.divisor_of(v),
+                    scaled: false,
+                    tie: Tie::Name,
+                    note: NOTE_SCALE,
+                    mapped: self.mapped_operand(v),
+                });
+            }
+            return None;
+        }
+        let Op::Binary(BinOp::Div, n, d) = *self.op(v) else {
+            return None;
+        };
+        if !f.values[v].ty.is_float() || self.const_of(d) {
+            return None;
+        }
+        let divisor = self.through_casts(d);
+        // `2.0 * x / w`: a constant factor is no other grid.
+        let idx = match self.op(strip_use(f, n)) {
+            Op::Binary(BinOp::Mul, a, b) if self.const_of(*a) => *b,
+            Op::Binary(BinOp::Mul, a, b) if self.const_of(*b) => *a,
+            _ => n,
+        };
+        let (index, tie) = match &self.facts.facts[idx] {
+            Fact::Index(i) if i.extent.is_none() => (i.clone(), Tie::Name),
+            Fact::Tuple(parts) => (
+                self.tuple_over(parts, self.facts.keys[d], fields)?,
+                Tie::Value,
+            ),
+            Fact::Unknown => (self.integer_parameter(idx)?, Tie::Name),
+            _ => return None,
+        };
+        if !index.float {
+            return None;
+        }
+        Some(Candidate {
+            message: message(self.name(&index), false),
+            index,
+            numerator: idx,
+            divisor: f.values[d].span,
+            divisor_value: Some(divisor),
+            scaled: false,
+            tie,
+            note: NOTE_SCALE,
+            mapped: self.mapped_operand(v),
+        })
+    }
+
+    /// Shadertoy's centered forms `(2.0 * p - res) / res.y` and
+    /// `(p - res / 2.0) / res.y`: an index `p` over `res`, centered on the
+    /// image and divided by one side.
+    fn centered(&self, v: ValueId, fields: &HashMap<(Key, String), Key>) -> Option<Candidate> {
+        let f = self.f;
+        let Op::Binary(BinOp::Div, n, d) = *self.op(v) else {
+            return None;
+        };
+        let mut side = self.through_casts(d);
+        // WGSL's scalar operand of a vector division is a splat.
+        if let Op::Construct(parts) = self.op(side) {
+            if parts.len() > 1 && parts.iter().all(|p| *p == parts[0]) {
+                side = self.through_casts(parts[0]);
+            }
+        }
+        let (base, _) = match self.op(strip_use(f, side)) {
+            Op::Field(b, c) if matches!(c.as_str(), "x" | "y" | "0" | "1") => (*b, c.clone()),
+            _ => return None,
+        };
+        let extent = self.facts.keys[base];
+        let Op::Binary(BinOp::Sub, a, b) = *self.op(strip_use(f, n)) else {
+            return None;
+        };
+        let idx = match (self.op(strip_use(f, a)), &self.facts.facts[b]) {
+            (Op::Binary(BinOp::Mul, k, x), _)
+                if self.facts.keys[b] == extent && self.const_value(*k) == Some(2.0) =>
+            {
+                *x
+            }
+            (Op::Binary(BinOp::Mul, x, k), _)
+                if self.facts.keys[b] == extent && self.const_value(*k) == Some(2.0) =>
+            {
+                *x
+            }
+            (_, Fact::Center { extent: e, .. }) if *e == extent => a,
+            _ => return None,
+        };
+        let index = match &self.facts.facts[idx] {
+            Fact::Index(i)
+                if i.extent == Some(extent)
+                    || (i.extent.is_none()
+                        && (self.facts.api_extents.contains(&extent)
+                            || self.any_name(base, &names::is_extent_name))) =>
+            {
+                i.clone()
+            }
+            Fact::Tuple(parts) => self.tuple_over(parts, extent, fields).or_else(|| {
+                let keys = self.component_keys(base)?;
+                self.tuple_matching(parts, |i| keys.get(i).copied())
+            })?,
+            _ => return None,
+        };
+        if !index.float {
+            return None;
+        }
+        Some(Candidate {
+            message: format!(
+                "pixel index `{}` is centered on the image without the half-pixel offset",
+                self.name(&index)
+            ),
+            index,
+            numerator: idx,
+            divisor: f.values[d].span,
+            divisor_value: Some(base),
+            scaled: false,
+            tie: Tie::Value,
+            note: NOTE_CENTERED,
+            mapped: self.mapped_operand(v),
+        })
+    }
+
+    /// A vector of float indices whose components run over the components
+    /// of the extent `of` (`Vec2::new(x as f32, y as f32)` over `size.x`,
+    /// `size.y`), as one index.
+    fn tuple_over(
+        &self,
+        parts: &[Fact],
+        of: Key,
+        fields: &HashMap<(Key, String), Key>,
+    ) -> Option<Index> {
+        self.tuple_matching(parts, |i| {
+            let axis = ["x", "y", "z"].get(i)?;
+            fields.get(&(of, axis.to_string())).copied()
+        })
+    }
+
+    fn tuple_matching(
+        &self,
+        parts: &[Fact],
+        extent_of: impl Fn(usize) -> Option<Key>,
+    ) -> Option<Index> {
+        if parts.len() < 2 {
+            return None;
+        }
+        let mut first: Option<Index> = None;
+        let mut evidence = Vec::new();
+        let mut pixel = Pixelness::Proven;
+        for (i, p) in parts.iter().enumerate() {
+            let Fact::Index(index) = p else {
+                return None;
+            };
+            if !index.float || index.offset != Offset::Exact(0.0) {
+                return None;
+            }
+            if index.extent.is_none() || index.extent != extent_of(i) {
+                return None;
+            }
+            if !self.is_pixel(index) {
+                pixel = Pixelness::Counter;
+            }
+            evidence.extend(self.labels(index));
+            first.get_or_insert(index.clone());
+        }
+        Some(Index {
+            width: parts.len() as u8,
+            pixel,
+            evidence,
+            ..first?
+        })
+    }
+
+    /// The keys of the components of a vector built in the function.
+    fn component_keys(&self, v: ValueId) -> Option<Vec<Key>> {
+        match self.op(strip_use(self.f, v)) {
+            Op::Construct(parts) => Some(parts.iter().map(|p| self.facts.keys[*p]).collect()),
+            Op::Call(_, args) if self.effect(strip_use(self.f, v)) == Some(Effect::VectorNew) => {
+                Some(args.iter().map(|p| self.facts.keys[*p]).collect())
+            }
+            _ => None,
+        }
+    }
+
+    /// `x as f32` of an integer parameter of a plain function (not a
+    /// shader stage, whose integer inputs are vertex attributes): an
+    /// index only by its name.
+    fn integer_parameter(&self, v: ValueId) -> Option<Index> {
+        let Op::Cast(x) = self.op(strip_use(self.f, v)) else {
+            return None;
+        };
+        let p = strip_use(self.f, *x);
+        let Op::Param(n) = self.op(p) else {
+            return None;
+        };
+        let param = &self.f.params[*n];
+        if self.f.stage.is_some() || !param.ty.is_int() || param.ty.width > 1 {
+            return None;
+        }
+        if !names::is_pixel_index_name(&param.name) {
+            return None;
+        }
+        Some(Index {
+            extent: None,
+            offset: Offset::Exact(0.0),
+            root: p,
+            float: self.f.values[v].ty.is_float(),
+            width: 1,
+            pixel: Pixelness::Counter,
+            evidence: vec![Evidence {
+                span: param.span,
+                message: format!("`{}` is an integer parameter", param.name),
+            }],
+        })
+    }
+
+    /// The divisor of a mapping `v`: `b` of `a / b`, or the denominator of
+    /// the scale `v` multiplies by.
+    fn divisor_of(&self, v: ValueId) -> Option<ValueId> {
+        match *self.op(v) {
+            Op::Binary(BinOp::Div, _, b) => Some(self.through_casts(b)),
+            Op::Binary(BinOp::Mul, a, b) => [a, b].into_iter().find_map(|x| {
+                match (&self.facts.facts[x], self.op(strip_use(self.f, x))) {
+                    (Fact::PerExtent { .. }, Op::Binary(BinOp::Div, _, d)) => {
+                        Some(self.through_casts(*d))
+                    }
+                    _ => None,
+                }
+            }),
+            _ => None,
+        }
+    }
+
+    /// For a mapping of only the index, its extent and constants (`2.0 *
+    /// (x / w) - 1.0`), where the first and last pixel land for an extent
+    /// of 1000.
+    fn quantified(&self, v: ValueId) -> Option<String> {
+        let f = self.f;
+        let mut scale = match *self.op(v) {
+            Op::Binary(BinOp::Div, n, _) => match self.op(strip_use(f, n)) {
+                Op::Binary(BinOp::Mul, a, b) => {
+                    self.const_value(*a).or_else(|| self.const_value(*b))?
+                }
+                _ => 1.0,
+            },
+            Op::Binary(BinOp::Mul, a, b) => {
+                [a, b]
+                    .into_iter()
+                    .find_map(|x| match self.op(strip_use(f, x)) {
+                        Op::Binary(BinOp::Div, k, _) => self.const_value(*k),
+                        _ => None,
+                    })?
+            }
+            _ => return None,
+        };
+        let mut offset = 0.0;
+        let mut at = v;
+        // `u * 2.0 - 1.0`, `1.0 - 2.0 * u`: an affine map of constants.
+        for _ in 0..8 {
+            let users = &self.facts.users[at];
+            let [u] = users.as_slice() else {
+                break;
+            };
+            let other = |a: ValueId, b: ValueId| if a == at { b } else { a };
+            match *self.op(*u) {
+                Op::Use(_) => {}
+                Op::Binary(op, a, b) => {
+                    let Some(k) = self.const_value(other(a, b)) else {
+                        break;
+                    };
+                    match op {
+                        BinOp::Mul => (scale, offset) = (scale * k, offset * k),
+                        BinOp::Div if a == at => (scale, offset) = (scale / k, offset / k),
+                        BinOp::Add => offset += k,
+                        BinOp::Sub if a == at => offset -= k,
+                        BinOp::Sub => (scale, offset) = (-scale, k - offset),
+                        _ => break,
+                    }
+                }
+                _ => break,
+            }
+            at = *u;
+        }
+        let map = |x: f64| x * scale / 1000.0 + offset;
+        let trim = |x: f64| {
+            let s = format!("{x:.4}");
+            let s = s.trim_end_matches('0');
+            let s = s.strip_suffix('.').unwrap_or(s);
+            if s == "-0" {
+                "0".to_string()
+            } else {
+                s.to_string()
+            }
+        };
+        Some(format!(
+            "for an extent of 1000: pixel 0 maps to {:.3} and pixel 999 to {:.3}; pixel centers should map to {}..{}",
+            map(0.0) + 0.0,
+            map(999.0),
+            trim(map(0.5)),
+            trim(map(999.5)),
+        ))
+    }
+
+    /// The operand of the mapping `v` the index is in.
+    fn mapped_operand(&self, v: ValueId) -> Span {
+        let operand = match *self.op(v) {
+            Op::Binary(BinOp::Div, n, _) => n,
+            Op::Binary(BinOp::Mul, a, b) => match self.facts.facts[a] {
+                Fact::PerExtent { .. } => b,
+                _ => a,
+            },
+            _ => v,
+        };
+        self.f.values[operand].span
+    }
+
+    fn through_casts(&self, mut v: ValueId) -> ValueId {
+        for _ in 0..6 {
+            match self.op(v) {
+                Op::Cast(x) | Op::Use(x) | Op::Unary(UnOp::Deref, x) => v = *x,
+                Op::Call(_, args)
+                    if !args.is_empty()
+                        && matches!(self.effect(v), Some(Effect::Convert | Effect::Unwrap)) =>
+                {
+                    v = args[0]
+                }
+                _ => break,
+            }
+        }
+        v
+    }
+
+    fn const_value(&self, v: ValueId) -> Option<f64> {
+        match self.op(v) {
+            Op::Const(c) => Some(*c),
+            Op::Use(x) | Op::Cast(x) => self.const_value(*x),
+            Op::Construct(parts) if !parts.is_empty() => {
+                let c = self.const_value(parts[0])?;
+                parts[1..]
+                    .iter()
+                    .all(|p| self.const_value(*p) == Some(c))
+                    .then_some(c)
+            }
+            _ => None,
+        }
+    }
+
+    /// Some name `v` goes by, through reads, conversions and fields
+    /// (`params.resolution.x`: `resolution`), passes `test`.
+    fn any_name(&self, v: ValueId, test: &dyn Fn(&str) -> bool) -> bool {
+        let mut v = v;
+        for _ in 0..8 {
+            let value = &self.f.values[v];
+            if value.name.as_deref().is_some_and(test) {
+                return true;
+            }
+            match &value.op {
+                Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => v = *x,
+                Op::Field(b, name) => {
+                    if !(name.len() <= 4 && name.chars().all(|c| "xyzw0123".contains(c)))
+                        && test(name)
+                    {
+                        return true;
+                    }
+                    v = *b;
+                }
+                Op::Param(n) => return test(&self.f.params[*n].name),
+                Op::Global(g) => return test(g.rsplit("::").next().unwrap_or(g)),
+                Op::Call(_, args)
+                    if !args.is_empty()
+                        && matches!(self.effect(v), Some(Effect::Convert | Effect::Unwrap)) =>
+                {
+                    v = args[0]
+                }
+                _ => return false,
+            }
+        }
+        false
+    }
+
+    /// `(index key, divisor key)` of every integer sum `x + t` (`t` not a
+    /// constant) divided, converted, by that divisor: `x / tex_w` beside
+    /// `(x + w) / tex_w` maps a rect's two edges.
+    fn edge_sums(&self) -> HashSet<(Key, Key)> {
+        let mut out = HashSet::new();
+        for val in &self.f.values {
+            let Op::Binary(BinOp::Div, n, d) = val.op else {
+                continue;
+            };
+            let mut s = strip_use(self.f, n);
+            while let Op::Cast(x) | Op::Use(x) = self.op(s) {
+                s = *x;
+            }
+            let Op::Binary(BinOp::Add, a, b) = *self.op(s) else {
+                continue;
+            };
+            if !self.f.values[s].ty.is_int() || self.const_of(a) || self.const_of(b) {
+                continue;
+            }
+            let dk = self.facts.keys[self.through_casts(d)];
+            out.insert((self.facts.keys[a], dk));
+            out.insert((self.facts.keys[b], dk));
+        }
+        out
+    }
+
+    /// `(x as f32 / tile as f32).floor()`, `… as i32`: the quotient is
+    /// cut to a whole number at once, a tile's index rather than a mapping.
+    fn quantized(&self, v: ValueId, depth: usize) -> bool {
+        depth < 4
+            && self.facts.users[v].iter().any(|&u| match self.op(u) {
+                Op::Use(_) => self.quantized(u, depth + 1),
+                Op::Cast(_) => self.f.values[u].ty.is_int(),
+                _ => matches!(
+                    self.effect(u),
+                    Some(Effect::Floor | Effect::Ceil | Effect::Trunc | Effect::Round)
+                ),
+            })
+    }
+
+    /// The key of `base.axis` for every field read of the function.
+    fn field_keys(&self) -> HashMap<(Key, String), Key> {
+        let mut out = HashMap::new();
+        for (v, val) in self.f.values.iter().enumerate() {
+            if let Op::Field(b, name) = &val.op {
+                let axis = match name.as_str() {
+                    "0" => "x",
+                    "1" => "y",
+                    other => other,
+                };
+                out.insert((self.facts.keys[*b], axis.to_string()), self.facts.keys[v]);
+            }
+        }
+        out
+    }
 }

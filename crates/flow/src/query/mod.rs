@@ -6,7 +6,6 @@ use crate::analysis::FunctionFacts;
 use crate::api::{self, Effect};
 use crate::facts::{Evidence, Fact, Index, Offset, Pixelness};
 use crate::ir::*;
-use crate::names;
 
 mod corner_aligned_extent;
 mod index_as_position;
@@ -159,26 +158,6 @@ impl Q<'_> {
                 .contains(&self.facts.keys[i.root])
     }
 
-    /// Only names say `i` (divided by `divisor`) is a pixel index: the
-    /// index is named like a pixel coordinate and its extent like one.
-    pub(crate) fn named_pixel(&self, i: &Index, divisor: Option<ValueId>) -> bool {
-        let named = |v: ValueId| {
-            self.f.values[crate::analysis::strip_use(self.f, v)]
-                .name
-                .clone()
-                .or_else(|| match &self.f.values[v].op {
-                    Op::Global(g) => g.rsplit("::").next().map(str::to_string),
-                    Op::Field(_, n) => Some(n.clone()),
-                    _ => None,
-                })
-        };
-        named(i.root).is_some_and(|n| names::is_pixel_index_name(&n))
-            && divisor
-                .and_then(named)
-                .is_some_and(|n| names::is_extent_name(&n))
-    }
-
-    /// The divisor of a normalized value `v` (`x / w`, `x * src / w`).
     /// The function walks a grid one wider than the extent of `divisor` (a
     /// subscript `y * (E + 1) + x`, with `E` that extent or a component of
     /// it): the (w + 1) × (h + 1) pixel corners, where no half belongs.
@@ -231,20 +210,6 @@ impl Q<'_> {
         })
     }
 
-    pub(crate) fn divisor_value(&self, v: ValueId) -> Option<ValueId> {
-        let mut d = match self.op(v) {
-            Op::Binary(BinOp::Div, _, b) => *b,
-            _ => return None,
-        };
-        for _ in 0..4 {
-            match self.op(d) {
-                Op::Cast(x) | Op::Unary(UnOp::Deref, x) => d = *x,
-                _ => break,
-            }
-        }
-        Some(d)
-    }
-
     /// The value feeds a periodic quantity: an angle (`* 360.0`, `* TAU`,
     /// `sin`) or a hue, where half a pixel changes nothing visible.
     pub(crate) fn periodic(&self, v: ValueId, depth: usize) -> bool {
@@ -291,20 +256,30 @@ impl Q<'_> {
     /// does not come from `root` alone: it may carry the half
     /// (`x / w + 0.5 / w`), so the mapping is not reported.
     pub(crate) fn compensated(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
+        let derived = self.derived_from(root);
+        self.compensated_in(v, depth, &derived)
+    }
+
+    fn compensated_in(&self, v: ValueId, depth: usize, derived: &[bool]) -> bool {
         if depth > 8 {
             return false;
         }
         self.facts.users[v].iter().any(|&u| match self.op(u) {
             Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
                 let other = if *a == v { *b } else { *a };
-                !self.derived_from(other, root, 0) || self.compensated(u, root, depth + 1)
+                // `s += x / w`: summed into an accumulator, not offset.
+                let accumulated = matches!(
+                    self.op(crate::analysis::strip_use(self.f, other)),
+                    Op::Phi(ins) if ins.iter().any(|(_, x)| crate::analysis::strip_use(self.f, *x) == u)
+                );
+                !accumulated && (!derived[other] || self.compensated_in(u, depth + 1, derived))
             }
             // Scaled by a constant, the half is scaled with it.
             Op::Binary(BinOp::Mul | BinOp::Div, a, b) => {
                 let other = if *a == v { *b } else { *a };
-                self.const_of(other) && self.compensated(u, root, depth + 1)
+                self.const_of(other) && self.compensated_in(u, depth + 1, derived)
             }
-            Op::Cast(_) | Op::Use(_) => self.compensated(u, root, depth + 1),
+            Op::Cast(_) | Op::Use(_) => self.compensated_in(u, depth + 1, derived),
             _ => false,
         })
     }
@@ -317,24 +292,35 @@ impl Q<'_> {
         }
     }
 
-    /// `v` is computed from constants and `root` only.
-    pub(crate) fn derived_from(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
-        if v == root {
-            return true;
+    /// Which values are computed from constants and `root` only, in one
+    /// pass over the function (operands come before their users; a phi
+    /// is not).
+    pub(crate) fn derived_from(&self, root: ValueId) -> Vec<bool> {
+        let mut d = vec![false; self.f.values.len()];
+        for (id, val) in self.f.values.iter().enumerate() {
+            let known = |x: ValueId| x < id && d[x];
+            d[id] = id == root
+                || match &val.op {
+                    Op::Const(_) => true,
+                    Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => known(*x),
+                    Op::Binary(_, a, b) => known(*a) && known(*b),
+                    // `sx - sx.floor()`: the fraction of the value itself.
+                    Op::Call(_, args) => {
+                        matches!(
+                            self.effect(id),
+                            Some(
+                                Effect::Floor
+                                    | Effect::Ceil
+                                    | Effect::Round
+                                    | Effect::Trunc
+                                    | Effect::Fract
+                            )
+                        ) && args.iter().all(|a| known(*a))
+                    }
+                    _ => false,
+                };
         }
-        if depth > 12 {
-            return false;
-        }
-        match self.op(v) {
-            Op::Const(_) => true,
-            Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => {
-                self.derived_from(*x, root, depth + 1)
-            }
-            Op::Binary(_, a, b) => {
-                self.derived_from(*a, root, depth + 1) && self.derived_from(*b, root, depth + 1)
-            }
-            _ => false,
-        }
+        d
     }
 
     /// The value, converted to an integer, subscripts a buffer or reads a

@@ -1019,6 +1019,10 @@ impl Lowerer<'_> {
             _ => None,
         });
         let recv_ty = self.ty(recv);
+        // glam's swizzle methods: `gid.xy()` is the field `gid.xy`.
+        if args.len() == 1 && name.len() >= 2 && recv_ty.width > 1 && is_swizzle(&name) {
+            return self.field(recv, &name, span);
+        }
         let ty = halfpixel_flow::api::method_type(&name, recv_ty, turbofish);
         self.push(Op::Call(Callee::Method(name), args), ty, span)
     }

@@ -1,75 +1,9 @@
-//! A pixel index normalized by its extent, and the context that says it
-//! is an edge, a graph plot or a grid of corners instead.
+//! The context of a pixel index divided by an extent: `extent - 1`, a
+//! graph plot, a grid of corners.
 
 use super::*;
 
-/// A pixel index normalized by its extent: the product `root` has `index`
-/// among its numerator factors and `extent` (or `extent - 1`) among its
-/// denominator factors.
-#[derive(Clone, Debug)]
-pub struct Mapping {
-    pub root: ExprId,
-    /// The numerator factor that holds the index (`x as f32`, `(x + rand())`).
-    pub index_factor: ExprId,
-    pub index: Index,
-    /// The denominator factor (`w as f32`, `(w - 1) as f32`).
-    pub extent_factor: ExprId,
-    pub extent: Extent,
-    /// The `E - 1` inside the denominator factor, for corner-aligned mappings.
-    pub minus_one: Option<ExprId>,
-    /// Numerator factors that are other extents: a resampling between grids.
-    pub other_extents: Vec<ExprId>,
-    pub through_lets: bool,
-}
-
 impl<'a> Analysis<'a> {
-    /// Finds a normalization of a pixel index in the product `root`.
-    /// `index_factor` decides which numerator factors count as the index.
-    pub fn mapping(
-        &self,
-        root: ExprId,
-        index_factor: &dyn Fn(&Self, ExprId) -> Option<Index>,
-    ) -> Option<Mapping> {
-        let factors = self.factors(root);
-        let mut found = None;
-        for &n in &factors.num {
-            if let Some(index) = index_factor(self, n) {
-                if found.is_some() {
-                    return None;
-                }
-                found = Some((n, index));
-            }
-        }
-        let (index_factor, index) = found?;
-        let mut matched = None;
-        for &d in &factors.den {
-            let (inner, minus_one) = self.split_minus_one(d);
-            if let Some(extent) = self.extent(inner) {
-                if self.extent_matches(&index, &extent) && self.grid_plausible(&index, &extent) {
-                    matched = Some((d, extent, minus_one));
-                    break;
-                }
-            }
-        }
-        let (extent_factor, extent, minus_one) = matched?;
-        let other_extents = factors
-            .num
-            .iter()
-            .copied()
-            .filter(|&n| n != index_factor && self.extent(n).is_some())
-            .collect();
-        Some(Mapping {
-            root,
-            index_factor,
-            index,
-            extent_factor,
-            extent,
-            minus_one,
-            other_extents,
-            through_lets: factors.through_lets,
-        })
-    }
-
     /// `(w - 1) as f32` → (`w`, Some(`w - 1`)); `w as f32` → (`w`, None);
     /// `height` with `let height = img.height() - 1;` → (`img.height()`,
     /// Some(`img.height() - 1`)).
@@ -100,43 +34,6 @@ impl<'a> Analysis<'a> {
         let text = self.text(stripped);
         self.is_pixel_index_named(text, self.span(stripped))
             && !matches!(words(text).last().map(|s| s.as_str()), Some("i" | "j"))
-    }
-
-    /// Every `(b, extent)` such that the function normalizes `b + 1` (or a
-    /// rect's far corner `b + w`) by `extent`: with it, `b / extent` and
-    /// `(b + 1) / extent` map the two edges of a cell, not its center. Computed once per function.
-    pub fn edge_pairs(&self) -> std::collections::HashSet<(BindingId, String)> {
-        let mut out = std::collections::HashSet::new();
-        for id in self.f.ids() {
-            let ExprKind::Binary(BinOp::Add, l, r) = self.kind(id) else {
-                continue;
-            };
-            let ExprKind::Var(b) = self.kind(self.strip(*l)) else {
-                continue;
-            };
-            // `x + 1`, or a rect's far corner `x + sprite.w` (a size).
-            if !self.is_literal(*r, 1.0) && self.extent(*r).is_none() {
-                continue;
-            }
-            let root = self.product_root(self.through_conversions(id));
-            for d in self.factors(root).den {
-                if let Some(e) = self.extent(self.split_minus_one(d).0) {
-                    out.insert((*b, e.key));
-                }
-            }
-        }
-        out
-    }
-
-    /// True when the function also normalizes `index + 1` by the same
-    /// extent (see [`Analysis::edge_pairs`]).
-    pub fn is_edge_pair(
-        &self,
-        m: &Mapping,
-        edges: &std::collections::HashSet<(BindingId, String)>,
-    ) -> bool {
-        self.index_binding(m.index.expr)
-            .is_some_and(|b| edges.contains(&(b, m.extent.key.clone())))
     }
 
     /// Walks up from `id` through parentheses and conversions.

@@ -12,7 +12,6 @@ mod random;
 mod sampling;
 mod tables;
 
-pub use mapping::Mapping;
 pub use names::*;
 pub use random::{RandomSample, Term};
 
@@ -677,22 +676,6 @@ impl<'a> Analysis<'a> {
             ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => self.same_shape_float(p),
             _ => false,
         }
-    }
-
-    /// Every outermost float product/quotient chain of the function, once.
-    pub fn product_roots(&self) -> Vec<ExprId> {
-        let mut roots: Vec<ExprId> = self
-            .f
-            .ids()
-            .filter(|&id| {
-                matches!(self.kind(id), ExprKind::Binary(BinOp::Mul | BinOp::Div, ..))
-                    && !self.f.exprs[id].ty.is_int()
-            })
-            .map(|id| self.product_root(id))
-            .collect();
-        roots.sort_unstable();
-        roots.dedup();
-        roots
     }
 
     fn same_shape_float(&self, id: ExprId) -> bool {
