@@ -256,7 +256,7 @@ impl Q<'_> {
     /// does not come from `root` alone: it may carry the half
     /// (`x / w + 0.5 / w`), so the mapping is not reported.
     pub(crate) fn compensated(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
-        let derived = self.derived_from(root);
+        let derived = self.derived_set(root);
         self.compensated_in(v, depth, &derived)
     }
 
@@ -295,7 +295,7 @@ impl Q<'_> {
     /// Which values are computed from constants and `root` only, in one
     /// pass over the function (operands come before their users; a phi
     /// is not).
-    pub(crate) fn derived_from(&self, root: ValueId) -> Vec<bool> {
+    pub(crate) fn derived_set(&self, root: ValueId) -> Vec<bool> {
         let mut d = vec![false; self.f.values.len()];
         for (id, val) in self.f.values.iter().enumerate() {
             let known = |x: ValueId| x < id && d[x];
@@ -313,7 +313,8 @@ impl Q<'_> {
                                     | Effect::Ceil
                                     | Effect::Round
                                     | Effect::Trunc
-                                    | Effect::Fract
+                                    | Effect::FractTrunc
+                                    | Effect::FractFloor
                             )
                         ) && args.iter().all(|a| known(*a))
                     }
@@ -321,6 +322,26 @@ impl Q<'_> {
                 };
         }
         d
+    }
+
+    /// `v` is computed from constants and `root` only.
+    pub(crate) fn derived_from(&self, v: ValueId, root: ValueId, depth: usize) -> bool {
+        if v == root {
+            return true;
+        }
+        if depth > 12 {
+            return false;
+        }
+        match self.op(v) {
+            Op::Const(_) => true,
+            Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => {
+                self.derived_from(*x, root, depth + 1)
+            }
+            Op::Binary(_, a, b) => {
+                self.derived_from(*a, root, depth + 1) && self.derived_from(*b, root, depth + 1)
+            }
+            _ => false,
+        }
     }
 
     /// The value, converted to an integer, subscripts a buffer or reads a
