@@ -233,7 +233,7 @@ impl Q<'_> {
                 else {
                     continue;
                 };
-                let reciprocal = matches!(self.op(strip_use(f, y)), Op::Binary(BinOp::Div, k, _) if self.constant(*k) == Some(1.0));
+                let reciprocal = matches!(self.op(strip_use(f, y)), Op::Binary(BinOp::Div, k, _) if self.const_splat(*k) == Some(1.0));
                 if i.extent.is_some() || !i.float || !reciprocal {
                     continue;
                 }
@@ -314,12 +314,12 @@ impl Q<'_> {
         };
         let idx = match (self.op(strip_use(f, a)), &self.facts.facts[b]) {
             (Op::Binary(BinOp::Mul, k, x), _)
-                if self.facts.keys[b] == extent && self.constant(*k) == Some(2.0) =>
+                if self.facts.keys[b] == extent && self.const_splat(*k) == Some(2.0) =>
             {
                 *x
             }
             (Op::Binary(BinOp::Mul, x, k), _)
-                if self.facts.keys[b] == extent && self.constant(*k) == Some(2.0) =>
+                if self.facts.keys[b] == extent && self.const_splat(*k) == Some(2.0) =>
             {
                 *x
             }
@@ -477,14 +477,16 @@ impl Q<'_> {
         let f = self.f;
         let mut scale = match *self.op(v) {
             Op::Binary(BinOp::Div, n, _) => match self.op(strip_use(f, n)) {
-                Op::Binary(BinOp::Mul, a, b) => self.constant(*a).or_else(|| self.constant(*b))?,
+                Op::Binary(BinOp::Mul, a, b) => {
+                    self.const_splat(*a).or_else(|| self.const_splat(*b))?
+                }
                 _ => 1.0,
             },
             Op::Binary(BinOp::Mul, a, b) => {
                 [a, b]
                     .into_iter()
                     .find_map(|x| match self.op(strip_use(f, x)) {
-                        Op::Binary(BinOp::Div, k, _) => self.constant(*k),
+                        Op::Binary(BinOp::Div, k, _) => self.const_splat(*k),
                         _ => None,
                     })?
             }
@@ -502,7 +504,7 @@ impl Q<'_> {
             // A read of a local is another quantity (`(u * 255.0) as u8`).
             match *self.op(*u) {
                 Op::Binary(op, a, b) => {
-                    let Some(k) = self.constant(other(a, b)) else {
+                    let Some(k) = self.const_splat(other(a, b)) else {
                         break;
                     };
                     match op {
@@ -567,15 +569,15 @@ impl Q<'_> {
         v
     }
 
-    fn constant(&self, v: ValueId) -> Option<f64> {
+    fn const_splat(&self, v: ValueId) -> Option<f64> {
         match self.op(v) {
             Op::Const(c) => Some(*c),
-            Op::Use(x) | Op::Cast(x) => self.constant(*x),
+            Op::Use(x) | Op::Cast(x) => self.const_splat(*x),
             Op::Construct(parts) if !parts.is_empty() => {
-                let c = self.constant(parts[0])?;
+                let c = self.const_splat(parts[0])?;
                 parts[1..]
                     .iter()
-                    .all(|p| self.constant(*p) == Some(c))
+                    .all(|p| self.const_splat(*p) == Some(c))
                     .then_some(c)
             }
             _ => None,

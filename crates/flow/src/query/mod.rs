@@ -360,7 +360,13 @@ impl Q<'_> {
             }
             Op::Call(..) => match self.effect(u) {
                 Some(
-                    Effect::Floor | Effect::Min | Effect::Clamp | Effect::Convert | Effect::Unwrap,
+                    Effect::Floor
+                    | Effect::Round
+                    | Effect::Trunc
+                    | Effect::Min
+                    | Effect::Clamp
+                    | Effect::Convert
+                    | Effect::Unwrap,
                 ) => self.picks_a_pixel(u, depth + 1),
                 Some(Effect::Load) => true,
                 _ => false,
