@@ -20,9 +20,9 @@ fn gradient(@builtin(global_invocation_id) gid: vec3<u32>) {
 
 @compute @workgroup_size(16, 16)
 fn ndc(@builtin(global_invocation_id) id: vec3<u32>) {
-    let x = 2.0 * f32(id.x) / f32(params.resolution.x) - 1.0; //~ integer-division-before-cast
+    let x = 2.0 * (f32(id.x) + 0.5) / f32(params.resolution.x) - 1.0; //~ integer-division-before-cast
     let p = vec2<i32>(id.xy);
-    let st = vec2<f32>(p) / vec2<f32>(params.size); //~ integer-division-before-cast
+    let st = (vec2<f32>(p) + 0.5) / vec2<f32>(params.size); //~ integer-division-before-cast
     textureStore(output, p, vec4<f32>(x, st, 1.0));
 }
 

@@ -6,6 +6,7 @@ use crate::analysis::FunctionFacts;
 use crate::api::{self, Effect};
 use crate::facts::{Evidence, Fact, Index, Offset, Pixelness};
 use crate::ir::*;
+use crate::names;
 
 mod corner_aligned_extent;
 mod index_as_position;
@@ -156,6 +157,25 @@ impl Q<'_> {
                 .facts
                 .pixel_coordinates
                 .contains(&self.facts.keys[i.root])
+    }
+
+    /// Only names say `i` (divided by `divisor`) is a pixel index: the
+    /// index is named like a pixel coordinate and its extent like one.
+    pub(crate) fn named_pixel(&self, i: &Index, divisor: Option<ValueId>) -> bool {
+        let named = |v: ValueId| {
+            self.f.values[crate::analysis::strip_use(self.f, v)]
+                .name
+                .clone()
+                .or_else(|| match &self.f.values[v].op {
+                    Op::Global(g) => g.rsplit("::").next().map(str::to_string),
+                    Op::Field(_, n) => Some(n.clone()),
+                    _ => None,
+                })
+        };
+        named(i.root).is_some_and(|n| names::is_pixel_index_name(&n))
+            && divisor
+                .and_then(named)
+                .is_some_and(|n| names::is_extent_name(&n))
     }
 
     /// The function walks a grid one wider than the extent of `divisor` (a

@@ -112,19 +112,6 @@ pub(crate) fn wrap_plus_half(span: crate::source::Span) -> Vec<crate::diagnostic
     ]
 }
 
-/// A coordinate for a note: at most four decimals, no trailing zeros,
-/// never `-0` (`0.0005`, `-0.999`, `1`).
-pub(crate) fn trim_number(v: f64) -> String {
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0');
-    let s = s.strip_suffix('.').unwrap_or(s);
-    if s == "-0" {
-        "0".into()
-    } else {
-        s.into()
-    }
-}
-
 /// The pseudo-rule for suppression comments that silence nothing.
 pub const UNUSED_SUPPRESSION: &str = "unused-suppression";
 
