@@ -263,6 +263,28 @@ impl Pass<'_> {
         ))
     }
 
+    /// The interval of `x` flowing from `pred` into `block`: narrowed by
+    /// the branch that takes that edge too (`if tx < 0 { tx += w }` joins a
+    /// `tx` that is non-negative on the edge that skips the body).
+    fn on_edge(&self, x: ValueId, pred: BlockId, block: BlockId) -> Option<Interval> {
+        let mut i = self.get_opt(x, pred)?;
+        if let Terminator::Branch {
+            cond,
+            then,
+            otherwise,
+        } = self.f.blocks[pred].terminator
+        {
+            if then != otherwise && (then == block || otherwise == block) {
+                let mut found = Vec::new();
+                self.conditions(cond, then == block, pred, &mut found, 0);
+                for r in found.iter().filter(|r| r.key == self.keys[x]) {
+                    i = i.meet(r.lo, r.hi);
+                }
+            }
+        }
+        Some(i)
+    }
+
     fn get(&self, x: ValueId, block: BlockId) -> Interval {
         self.get_opt(x, block).unwrap_or(Interval::TOP)
     }
@@ -302,7 +324,7 @@ impl Pass<'_> {
                 let items: Vec<Interval> = ins
                     .iter()
                     .filter(|(pred, _)| self.reachable.get(*pred) == Some(&true))
-                    .filter_map(|(pred, x)| self.get_opt(*x, *pred))
+                    .filter_map(|(pred, x)| self.on_edge(*x, *pred, b))
                     .collect();
                 Interval::join(&items)
             }
@@ -375,6 +397,15 @@ impl Pass<'_> {
         }
         let swizzle =
             !name.is_empty() && name.len() <= 4 && name.chars().all(|c| "xyzwrgba".contains(c));
+        // A fragment's `position.xy` is a pixel center: at least 0.5.
+        if let Op::Param(n) = self.op(root) {
+            if self.f.params.get(*n).and_then(|p| p.builtin) == Some(Builtin::FragPosition)
+                && name.chars().all(|c| c == 'x' || c == 'y')
+                && !name.is_empty()
+            {
+                return Interval::non_negative_from(0.5);
+            }
+        }
         if swizzle && self.f.values[base].ty.width > 1 {
             // A vector's interval covers all its components.
             return self.get(base, b);

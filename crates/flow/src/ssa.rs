@@ -199,7 +199,12 @@ impl Builder {
             return phi;
         };
         let mut same = None;
-        for (_, v) in ins {
+        for (p, v) in ins {
+            // A sealed block nothing jumps to (the code after a `return`)
+            // contributes no value.
+            if *p != Function::ENTRY && self.sealed[*p] && self.f.blocks[*p].preds.is_empty() {
+                continue;
+            }
             let v = self.resolve(*v);
             if Some(v) == same || v == phi {
                 continue;

@@ -556,6 +556,16 @@ impl Lowerer<'_> {
         self.b.value(v).span
     }
 
+    /// The span of operand `e` lowered to `v`, with its parentheses: a
+    /// parenthesized expression is its inner value, but `(a - b) as i32`
+    /// starts at the `(`.
+    fn outer(&self, e: &syn::Expr, v: ValueId) -> Span {
+        match e {
+            syn::Expr::Paren(p) => self.tok(p.paren_token.span.join()),
+            _ => self.at(v),
+        }
+    }
+
     /// The span of an expression without walking it: `Spanned::span`
     /// turns the whole subtree into tokens, which is quadratic over nested
     /// expressions. Composite spans are joined from their parts after the
@@ -641,7 +651,7 @@ impl Lowerer<'_> {
             }
             syn::Expr::Cast(c) => {
                 let v = self.expr(&c.expr);
-                let span = join(self.at(v), self.span(&*c.ty));
+                let span = join(self.outer(&c.expr, v), self.span(&*c.ty));
                 let ty = type_of(&c.ty);
                 self.push(Op::Cast(v), ty, span)
             }
@@ -653,7 +663,7 @@ impl Lowerer<'_> {
             }
             syn::Expr::Field(f) => {
                 let base = self.expr(&f.base);
-                let span = join(self.at(base), self.span(&f.member));
+                let span = join(self.outer(&f.base, base), self.span(&f.member));
                 let name = match &f.member {
                     syn::Member::Named(n) => n.to_string(),
                     syn::Member::Unnamed(i) => i.index.to_string(),
@@ -663,7 +673,10 @@ impl Lowerer<'_> {
             syn::Expr::Index(i) => {
                 let base = self.expr(&i.expr);
                 let idx = self.expr(&i.index);
-                let span = join(self.at(base), self.tok(i.bracket_token.span.join()));
+                let span = join(
+                    self.outer(&i.expr, base),
+                    self.tok(i.bracket_token.span.join()),
+                );
                 let bt = self.ty(base);
                 let ty = if bt.width > 1 {
                     Ty { width: 1, ..bt }
@@ -785,7 +798,7 @@ impl Lowerer<'_> {
             }
             syn::Expr::Try(t) => {
                 let v = self.expr(&t.expr);
-                let span = join(self.at(v), self.tok(t.question_token.span));
+                let span = join(self.outer(&t.expr, v), self.tok(t.question_token.span));
                 if self.lambda_depth > 0 {
                     return self.opaque(vec![v], span);
                 }
@@ -825,7 +838,7 @@ impl Lowerer<'_> {
             }
             syn::Expr::Await(a) => {
                 let v = self.expr(&a.base);
-                let span = join(self.at(v), self.tok(a.await_token.span));
+                let span = join(self.outer(&a.base, v), self.tok(a.await_token.span));
                 self.opaque(vec![v], span)
             }
             _ => {
@@ -889,7 +902,7 @@ impl Lowerer<'_> {
         if let Some(op) = compound {
             let l = self.expr(&bin.left);
             let r = self.expr(&bin.right);
-            let span = join(self.at(l), self.at(r));
+            let span = join(self.outer(&bin.left, l), self.outer(&bin.right, r));
             let ty = self.arith(l, r);
             let v = self.push(Op::Binary(op, l, r), ty, span);
             self.assign(&bin.left, v);
@@ -941,12 +954,12 @@ impl Lowerer<'_> {
             self.b.terminate(self.block, Terminator::Jump(join_block));
             self.b.seal(join_block);
             self.block = join_block;
-            let span = join(self.at(l), self.at(r));
+            let span = join(self.outer(&bin.left, l), self.outer(&bin.right, r));
             return self.push(Op::Binary(op, l, r), Ty::BOOL, span);
         }
         let l = self.expr(&bin.left);
         let r = self.expr(&bin.right);
-        let span = join(self.at(l), self.at(r));
+        let span = join(self.outer(&bin.left, l), self.outer(&bin.right, r));
         let ty = if op.is_comparison() {
             Ty::BOOL
         } else {
@@ -1008,7 +1021,10 @@ impl Lowerer<'_> {
 
     fn method(&mut self, m: &syn::ExprMethodCall) -> ValueId {
         let recv = self.expr(&m.receiver);
-        let span = join(self.at(recv), self.tok(m.paren_token.span.join()));
+        let span = join(
+            self.outer(&m.receiver, recv),
+            self.tok(m.paren_token.span.join()),
+        );
         let name = m.method.to_string();
         let mut args = vec![recv];
         for a in &m.args {
