@@ -959,3 +959,43 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     // `b` centers on another texture's extent than it divides by.
     assert_eq!(findings(Language::Wgsl, text), ["7:missing-half-offset"]);
 }
+
+#[test]
+fn a_value_read_after_an_early_return_is_the_value_tested() {
+    // The dead block after `return` joins nothing: `rel` after the `if` is
+    // the `rel` the condition tested.
+    assert_eq!(
+        rust_signs(
+            "pub fn f(world: Vec3, camera: Vec3) {
+    let rel = world - camera;
+    probe(rel.x);
+    if rel.x < 0.0 || rel.z < 0.0 {
+        return;
+    }
+    probe(rel.x);
+    probe(rel.z * 4.0);
+    probe(rel.y);
+}
+"
+        ),
+        "-++-"
+    );
+}
+
+#[test]
+fn a_fragment_position_is_a_pixel_center() {
+    assert_eq!(
+        signs(
+            Language::Wgsl,
+            "fn probe(v: i32) {}
+@fragment
+fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    probe(i32(pos.x - 0.5));
+    probe(i32(pos.x - 1.5));
+    return vec4<f32>(0.0);
+}
+"
+        ),
+        "+-"
+    );
+}

@@ -431,6 +431,11 @@ impl Pass<'_> {
                     None
                 } else if let Some(w) = x.negative() {
                     Some(w.clone())
+                } else if self.point_of(&x).is_some() {
+                    // `1.0 - uv.y`: a flip, not a difference of positions.
+                    None
+                } else if let Some(w) = x.negative() {
+                    Some(w.clone())
                 } else {
                     match self.point_of(&y) {
                         Some(c) if c > 0.0 => Some(Evidence {

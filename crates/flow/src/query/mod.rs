@@ -13,7 +13,9 @@ mod index_as_position;
 mod integer_division_before_cast;
 mod missing_half_offset;
 mod round_to_pixel;
+mod signed_remainder_wrap;
 mod texels;
+mod truncating_coordinate_cast;
 mod unclamped_texel_index;
 
 pub use corner_aligned_extent::corner_aligned_extent;
@@ -21,6 +23,8 @@ pub use index_as_position::index_as_position;
 pub use integer_division_before_cast::integer_division_before_cast;
 pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
 pub use round_to_pixel::round_to_pixel;
+pub use signed_remainder_wrap::signed_remainder_wrap;
+pub use truncating_coordinate_cast::truncating_coordinate_cast;
 pub use unclamped_texel_index::unclamped_texel_index;
 
 /// A change a fix makes, independent of the language it is spelled in.
@@ -62,6 +66,21 @@ pub enum FixPlan {
     /// `conversion` (of the integer `quotient`) → the numerator and the
     /// denominator converted the same way, divided.
     DivideInFloat { conversion: Span, quotient: Span },
+    /// Floor `operand` before it is converted to an integer.
+    Floor { operand: Span },
+    /// `trunc(x)` (`x.trunc()`, `libm::truncf(x)`) → the same call of
+    /// `floor`; `arg` is `x`.
+    TruncToFloor { call: Span, arg: Span },
+    /// `a % m` (or `a %= m`) → the Euclidean remainder.
+    RemEuclid {
+        whole: Span,
+        dividend: Span,
+        modulus: Span,
+        /// A float wrapped by `1.0`.
+        unit: bool,
+    },
+    /// Rust's `x.fract()` (`f32::fract(x)`) → `x.rem_euclid(1.0)`.
+    FractToRemEuclid { call: Span, arg: Span },
 }
 
 /// A marker the caller replaces by the source text of `s` (messages and
@@ -392,6 +411,72 @@ impl Q<'_> {
                 _ => false,
             },
             _ => false,
+        })
+    }
+
+    /// Keys of the values the function compares with zero (`<`, `<=`,
+    /// `>`, `>=`, a sign test): code that handles negatives itself.
+    pub(crate) fn zero_tested(&self) -> std::collections::HashSet<crate::facts::Key> {
+        let mut out = std::collections::HashSet::new();
+        for val in &self.f.values {
+            match &val.op {
+                Op::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
+                    for (x, zero) in [(*l, *r), (*r, *l)] {
+                        if self.constant(zero) == Some(0.0) {
+                            out.insert(self.facts.keys[x]);
+                        }
+                    }
+                }
+                Op::Call(Callee::Method(m), args)
+                    if matches!(api::method_effect(m), Some(Effect::SignTest { .. })) =>
+                {
+                    out.extend(args.first().map(|a| self.facts.keys[*a]));
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+
+    /// Where `v` (through conversions and arithmetic) is used as a
+    /// coordinate: a subscript, a pixel or texel read or write, a sample.
+    pub(crate) fn coordinate_use(&self, v: ValueId, depth: usize) -> Option<ValueId> {
+        if depth > 8 {
+            return None;
+        }
+        self.facts.users[v].iter().find_map(|&u| match self.op(u) {
+            Op::Index(_, i) if *i == v => Some(u),
+            Op::Use(_)
+            | Op::Cast(_)
+            | Op::Field(..)
+            | Op::Construct(_)
+            | Op::Binary(
+                BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Rem | BinOp::BitAnd,
+                ..,
+            ) => self.coordinate_use(u, depth + 1),
+            Op::Call(callee, args) => match self.effect(u) {
+                Some(Effect::Load | Effect::Store | Effect::Sample) => {
+                    // The coordinate arguments, not the image or the colour.
+                    let at = args.iter().position(|a| *a == v);
+                    let coordinate = match (callee, self.effect(u)) {
+                        (Callee::Method(_), _) => matches!(at, Some(1 | 2)),
+                        (_, Some(Effect::Sample)) => at == Some(2),
+                        _ => at == Some(1),
+                    };
+                    coordinate.then_some(u)
+                }
+                Some(
+                    Effect::Floor
+                    | Effect::Round
+                    | Effect::RemEuclid
+                    | Effect::Min
+                    | Effect::Convert
+                    | Effect::Unwrap
+                    | Effect::VectorNew,
+                ) => self.coordinate_use(u, depth + 1),
+                _ => None,
+            },
+            _ => None,
         })
     }
 

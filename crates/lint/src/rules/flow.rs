@@ -99,6 +99,10 @@ pub fn spell(
             };
             Some(("drop the `+ 0.5`".to_string(), edits))
         }
+        FixPlan::Floor { .. }
+        | FixPlan::TruncToFloor { .. }
+        | FixPlan::RemEuclid { .. }
+        | FixPlan::FractToRemEuclid { .. } => spell_sign(plan, source, language),
         FixPlan::ClampToLast {
             target,
             extent,
@@ -512,4 +516,191 @@ pub fn extend_uncovered_in(
             out.push(diagnostic_in(rule, level, &finding, source, language_at(p)));
         }
     }
+}
+
+/// The plans of the sign-aware queries; parentheses are decided here, from
+/// the text around each target.
+fn spell_sign(
+    plan: &FixPlan,
+    source: &SourceFile,
+    language: Language,
+) -> Option<(String, Vec<Edit>)> {
+    let text = |s: halfpixel_flow::ir::Span| source.text.get(s.start..s.end).unwrap_or("");
+    let rust = language == Language::Rust;
+    let edit = |start: usize, end: usize, replacement: String| Edit {
+        span: Span::new(start, end),
+        replacement,
+    };
+    match plan {
+        FixPlan::Floor { operand } => {
+            let operand = &if rust {
+                with_parens(&source.text, *operand)
+            } else {
+                *operand
+            };
+            let o = text(*operand);
+            let edits = if !rust {
+                vec![
+                    edit(operand.start, operand.start, "floor(".into()),
+                    edit(operand.end, operand.end, ")".into()),
+                ]
+            } else if is_postfix_operand(o) {
+                vec![edit(operand.end, operand.end, ".floor()".into())]
+            } else {
+                vec![edit(operand.start, operand.end, format!("({o}).floor()"))]
+            };
+            Some(("floor before the conversion".to_string(), edits))
+        }
+        FixPlan::TruncToFloor { call, arg } => {
+            // `libm::truncf(x)` → `libm::floorf(x)`; `x.trunc()` → `x.floor()`.
+            let tail = source.text.get(arg.end..call.end).unwrap_or("");
+            let method = tail.trim_start_matches([')', ' ']).starts_with('.');
+            let (start, end) = if method {
+                (arg.end, call.end)
+            } else {
+                (call.start, arg.start)
+            };
+            let piece = source.text.get(start..end).unwrap_or("");
+            Some((
+                "floor instead of truncating".to_string(),
+                vec![edit(start, end, piece.replacen("trunc", "floor", 1))],
+            ))
+        }
+        FixPlan::RemEuclid { whole, unit, .. } => {
+            // From the text at the site: in WGSL a `let` operand's span is
+            // its definition.
+            let Some((d, m, compound)) = split_remainder(text(*whole)) else {
+                return None;
+            };
+            let value = if rust {
+                let recv = if is_postfix_operand(d) {
+                    d.to_string()
+                } else {
+                    format!("({d})")
+                };
+                format!("{recv}.rem_euclid({})", strip_parens(m))
+            } else if *unit {
+                format!("fract({})", strip_parens(d))
+            } else {
+                let p = |t: &str| {
+                    if is_postfix_operand(t) {
+                        t.to_string()
+                    } else {
+                        format!("({t})")
+                    }
+                };
+                let sum = format!("(({} % {m2}) + {m2}) % {m2}", p(d), m2 = p(m));
+                if stands_alone(&source.text, *whole) {
+                    sum
+                } else {
+                    format!("({sum})")
+                }
+            };
+            let replacement = if compound {
+                format!("{d} = {value}")
+            } else {
+                value
+            };
+            Some((
+                "use the Euclidean remainder".to_string(),
+                vec![edit(whole.start, whole.end, replacement)],
+            ))
+        }
+        FixPlan::FractToRemEuclid { call, arg } => {
+            let tail = source.text.get(arg.end..call.end).unwrap_or("");
+            let edits = if tail.trim_start_matches([')', ' ']).starts_with('.') {
+                let dot = arg.end + tail.find('.').unwrap_or(0);
+                vec![edit(dot, call.end, ".rem_euclid(1.0)".into())]
+            } else {
+                let a = text(*arg);
+                let recv = if is_postfix_operand(a) {
+                    a.to_string()
+                } else {
+                    format!("({a})")
+                };
+                vec![edit(
+                    call.start,
+                    call.end,
+                    format!("{recv}.rem_euclid(1.0)"),
+                )]
+            };
+            Some(("use the Euclidean remainder".to_string(), edits))
+        }
+        _ => None,
+    }
+}
+
+/// `a % m` (or `a %= m`) split at its outermost `%`: `(a, m, compound)`.
+fn split_remainder(text: &str) -> Option<(&str, &str, bool)> {
+    let mut depth = 0i32;
+    let mut at = None;
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            '%' if depth == 0 => at = Some(i),
+            _ => {}
+        }
+    }
+    let at = at?;
+    let (d, rest) = (&text[..at], &text[at + 1..]);
+    let compound = rest.starts_with('=');
+    let m = if compound { &rest[1..] } else { rest };
+    Some((d.trim(), m.trim(), compound))
+}
+
+/// The span with the parentheses written around it (`(a - b) as i32`:
+/// the operand is `a - b`).
+fn with_parens(text: &str, s: halfpixel_flow::ir::Span) -> halfpixel_flow::ir::Span {
+    let before = text[..s.start].trim_end();
+    let after = text[s.end..].trim_start();
+    if before.ends_with('(') && after.starts_with(')') {
+        let start = before.len() - 1;
+        let end = text.len() - after.len() + 1;
+        halfpixel_flow::ir::Span::new(start, end)
+    } else {
+        s
+    }
+}
+
+/// `x`, `a.b(c + d)`, `(a - b)`, `f(x)[i]`, `1.0`: an operand a postfix
+/// call (`.floor()`) or `%` binds to without parentheses.
+fn is_postfix_operand(text: &str) -> bool {
+    let t = text.trim();
+    if t.is_empty() || t.starts_with(['-', '!', '*', '&', '|']) {
+        return false;
+    }
+    let mut depth = 0i32;
+    for c in t.chars() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            _ if depth == 0
+                && !(c.is_alphanumeric() || matches!(c, '_' | '.' | ':' | '<' | '>')) =>
+            {
+                return false
+            }
+            // `a < b` has spaces; `vec2<i32>(x)` does not.
+            _ => {}
+        }
+    }
+    depth == 0
+}
+
+fn strip_parens(text: &str) -> &str {
+    let t = text.trim();
+    match t.strip_prefix('(').and_then(|r| r.strip_suffix(')')) {
+        Some(inner) if is_postfix_operand(&format!("({inner})")) => inner,
+        _ => t,
+    }
+}
+
+/// `let x = a % m;`, `f(a % m)`: the expression needs no parentheses of its
+/// own there.
+fn stands_alone(text: &str, whole: halfpixel_flow::ir::Span) -> bool {
+    let before = text[..whole.start].trim_end();
+    let after = text[whole.end..].trim_start();
+    let opens = before.ends_with(['(', ',', '{'])
+        || (before.ends_with('=') && !["==", "<=", ">=", "!="].iter().any(|s| before.ends_with(s)));
+    opens && after.starts_with([';', ')', ',', '}'])
 }

@@ -60,6 +60,8 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             ));
         }
     }
+    let findings = halfpixel_flow::query::signed_remainder_wrap(ctx.flow, ctx.facts);
+    super::flow::extend_uncovered(out, RULE.id, RULE.level, findings, ctx.source);
 }
 
 /// The dividend's type when it is signed or float. Rust has no mixed

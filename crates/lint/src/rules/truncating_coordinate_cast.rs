@@ -43,6 +43,8 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             }
         }
     }
+    let findings = halfpixel_flow::query::truncating_coordinate_cast(ctx.flow, ctx.facts);
+    super::flow::extend_uncovered(out, RULE.id, RULE.level, findings, ctx.source);
 }
 
 /// `plot(x, fy as i32, 1.0 - fy.fract())`: a coordinate split into a pixel
