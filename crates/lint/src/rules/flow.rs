@@ -569,9 +569,7 @@ fn spell_sign(
         FixPlan::RemEuclid { whole, unit, .. } => {
             // From the text at the site: in WGSL a `let` operand's span is
             // its definition.
-            let Some((d, m, compound)) = split_remainder(text(*whole)) else {
-                return None;
-            };
+            let (d, m, compound) = split_remainder(text(*whole))?;
             let value = if rust {
                 let recv = if is_postfix_operand(d) {
                     d.to_string()
