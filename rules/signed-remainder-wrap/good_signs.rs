@@ -57,3 +57,15 @@ pub fn after_sign_test(x: i32, dx: i32, cols: i32, grid: &[u8]) -> u8 {
     }
     grid[(nx % cols) as usize]
 }
+
+pub struct Ligatures {
+    pub match_length: usize,
+    pub positions: [u32; 64],
+}
+
+impl Ligatures {
+    pub fn last(&self) -> u32 {
+        // `match_length` is unsigned: `- 1` cannot make the remainder negative.
+        self.positions[(self.match_length - 1) % 64]
+    }
+}

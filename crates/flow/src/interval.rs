@@ -105,6 +105,8 @@ fn mul(x: f64, y: f64) -> f64 {
 #[derive(Clone, Debug)]
 struct Refinement {
     key: Key,
+    /// A bound on one component of the vector `key` (`v.x < 0.0`).
+    component: Option<u8>,
     lo: f64,
     hi: f64,
 }
@@ -115,6 +117,7 @@ pub struct Intervals {
     values: Vec<Interval>,
     refinements: HashMap<BlockId, Vec<Refinement>>,
     refined_keys: HashSet<Key>,
+    widths: Vec<u8>,
 }
 
 impl Intervals {
@@ -128,7 +131,7 @@ impl Intervals {
             keys,
             idom,
             i,
-            v,
+            (v, self.widths.get(v).copied().unwrap_or(0)),
             block,
         )
     }
@@ -140,23 +143,39 @@ fn refined(
     keys: &[Key],
     idom: &[BlockId],
     mut i: Interval,
-    v: ValueId,
+    (v, width): (ValueId, u8),
     mut block: BlockId,
 ) -> Interval {
     let key = keys[v];
     if !refined_keys.contains(&key) {
         return i;
     }
+    // Per component: the bounds its tests give (a vector whose every
+    // component is bounded is bounded by the loosest).
+    let mut parts = [(f64::NEG_INFINITY, f64::INFINITY); 4];
     for _ in 0..10_000 {
         for r in refinements.get(&block).into_iter().flatten() {
-            if r.key == key {
-                i = i.meet(r.lo, r.hi);
+            if r.key != key {
+                continue;
+            }
+            match r.component {
+                None => i = i.meet(r.lo, r.hi),
+                Some(c) => {
+                    let p = &mut parts[c as usize];
+                    *p = (p.0.max(r.lo), p.1.min(r.hi));
+                }
             }
         }
         if block >= idom.len() || idom[block] == block {
             break;
         }
         block = idom[block];
+    }
+    if (2..=4).contains(&width) {
+        let parts = &parts[..width as usize];
+        let lo = parts.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+        let hi = parts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        i = i.meet(lo, hi);
     }
     i
 }
@@ -225,6 +244,7 @@ pub(crate) fn analyze(
             .collect(),
         refinements: pass.refinements,
         refined_keys: pass.refined_keys,
+        widths: f.values.iter().map(|v| v.ty.width).collect(),
     }
 }
 
@@ -258,7 +278,7 @@ impl Pass<'_> {
             self.keys,
             self.idom,
             i,
-            x,
+            (x, self.f.values[x].ty.width),
             block,
         ))
     }
@@ -277,7 +297,10 @@ impl Pass<'_> {
             if then != otherwise && (then == block || otherwise == block) {
                 let mut found = Vec::new();
                 self.conditions(cond, then == block, pred, &mut found, 0);
-                for r in found.iter().filter(|r| r.key == self.keys[x]) {
+                for r in found
+                    .iter()
+                    .filter(|r| r.key == self.keys[x] && r.component.is_none())
+                {
                     i = i.meet(r.lo, r.hi);
                 }
             }
@@ -673,6 +696,19 @@ impl Pass<'_> {
                 self.conditions(*l, false, b, out, depth + 1);
                 self.conditions(*r, false, b, out, depth + 1);
             }
+            // `a || b` lowered as a branch: the one input of the phi that
+            // can take this value, and what held where it came from.
+            Op::Phi(ins) => {
+                let impossible = if holds { 0.0 } else { 1.0 };
+                let feasible: Vec<&(BlockId, ValueId)> = ins
+                    .iter()
+                    .filter(|(_, x)| !matches!(self.op(*x), Op::Const(c) if *c == impossible))
+                    .collect();
+                if let [(p, x)] = feasible[..] {
+                    self.conditions(*x, holds, b, out, depth + 1);
+                    out.extend(self.refinements.get(p).into_iter().flatten().cloned());
+                }
+            }
             Op::Binary(op, l, r) if op.is_comparison() => {
                 let op = if holds { *op } else { op.negated() };
                 self.compare(*l, op, *r, b, out);
@@ -689,6 +725,7 @@ impl Pass<'_> {
                     };
                     out.push(Refinement {
                         key: self.keys[*x],
+                        component: None,
                         lo,
                         hi,
                     });
@@ -713,9 +750,28 @@ impl Pass<'_> {
         if lo.is_finite() || hi.is_finite() {
             out.push(Refinement {
                 key: self.keys[x],
+                component: None,
                 lo,
                 hi,
             });
+            // `v.x < 0.0` bounds a component of `v`.
+            if let Op::Field(base, name) = self.op(crate::analysis::strip_use(self.f, x)) {
+                let component = match name.as_str() {
+                    "x" | "r" => Some(0),
+                    "y" | "g" => Some(1),
+                    "z" | "b" => Some(2),
+                    "w" | "a" => Some(3),
+                    _ => None,
+                };
+                if let Some(c) = component.filter(|_| self.f.values[*base].ty.width >= 2) {
+                    out.push(Refinement {
+                        key: self.keys[*base],
+                        component: Some(c),
+                        lo,
+                        hi,
+                    });
+                }
+            }
         }
     }
 }

@@ -62,7 +62,7 @@ impl Q<'_> {
     ) -> Option<Finding> {
         let f = self.f;
         let ty = f.values[a].ty;
-        if !(ty.is_float() || (ty.is_int() && !ty.is_unsigned())) {
+        if !(ty.is_float() || self.signed_by_code(a, 0)) {
             return None;
         }
         let interval = self.facts.interval_at(a, f.values[v].block);
@@ -166,6 +166,27 @@ impl Q<'_> {
             }),
             fix_is_safe: true,
         })
+    }
+
+    /// The code makes `v` a signed integer: a conversion to a signed type,
+    /// a declared type, not an unsuffixed literal (`len - 1` with `len` of
+    /// unknown type may be unsigned).
+    fn signed_by_code(&self, v: ValueId, depth: usize) -> bool {
+        let ty = self.f.values[v].ty;
+        if depth > 8 || !ty.is_int() || ty.is_unsigned() {
+            return false;
+        }
+        match self.op(v) {
+            Op::Const(_) => false,
+            Op::Use(x) | Op::Unary(_, x) => self.signed_by_code(*x, depth + 1),
+            Op::Binary(_, a, b) => {
+                self.signed_by_code(*a, depth + 1) || self.signed_by_code(*b, depth + 1)
+            }
+            Op::Phi(ins) => ins
+                .iter()
+                .any(|(_, x)| *x < v && self.signed_by_code(*x, depth + 1)),
+            _ => true,
+        }
     }
 
     /// The terms of a sum, each with whether it is subtracted; through
