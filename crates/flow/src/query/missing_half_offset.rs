@@ -92,6 +92,7 @@ pub fn missing_half_offset(
                 let root_key = ff.keys[index.root];
                 let divisor_key = c.divisor_value.map(|d| ff.keys[d]);
                 if q.periodic(v, 0)
+                    || q.only_gathered(v, 0)
                     || far_edges.contains(&index.root)
                     || divisor_key.is_some_and(|d| edge_sums.contains(&(root_key, d)))
                     || q.compensated(v, v, 0)
@@ -671,5 +672,20 @@ impl Q<'_> {
             }
         }
         out
+    }
+}
+
+impl Q<'_> {
+    /// Every use of `v` is the coordinate of a `textureGather*`: a corner
+    /// on purpose, where the gather's 2×2 footprint is centred.
+    fn only_gathered(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 4 || self.facts.users[v].is_empty() {
+            return false;
+        }
+        self.facts.users[v].iter().all(|&u| match self.op(u) {
+            Op::Use(_) => self.only_gathered(u, depth + 1),
+            Op::Call(Callee::Path(p), _) => p.starts_with("textureGather"),
+            _ => false,
+        })
     }
 }
