@@ -545,6 +545,39 @@ pub fn g(size: UVec2) -> Vec<f32> {
 }
 
 #[test]
+fn a_position_must_reach_a_pixel_space_use() {
+    // Laid out about the center in world units and handed to a transform:
+    // silent. The same difference compared with a radius, or stored at the
+    // pixel's own place in a buffer: a position in the image.
+    check(
+        "pub fn layout(dims: glam::UVec2, out: &mut Vec<[f32; 2]>) {
+    for y in 0..dims.y {
+        for x in 0..dims.x {
+            let wx = (x as f32 - dims.x as f32 / 2.0) / 50.0;
+            out.push(transform_of(wx));
+        }
+    }
+}
+pub fn disc(buf: &mut [u8], w: usize, r: f32) {
+    for x in 0..w {
+        let dx = (x as f32 - w as f32 / 2.0) / 50.0;
+        if dx.abs() < r {
+            buf[x] = 255;
+        }
+    }
+}
+pub fn ramp(buf: &mut [f32], w: usize, h: usize) {
+    for y in 0..h {
+        for x in 0..w {
+            buf[y * w + x] = (x as f32 - w as f32 / 2.0) / 50.0;
+        }
+    }
+}",
+        &["11:index-as-position", "20:index-as-position"],
+    );
+}
+
+#[test]
 fn an_ellipse_test_divides_by_radii_not_by_the_extent() {
     check(
         "use glam::UVec2;

@@ -112,6 +112,12 @@ impl Q<'_> {
         if self.divided_by_extent(at, &centered, 0) {
             return None;
         }
+        // A position in the image's own space: one laid out about the
+        // center and handed on (instances placed in world units) is no
+        // pixel's position.
+        if self.effect(at) != Some(Effect::Distance) && !self.reaches_pixel_use(at) {
+            return None;
+        }
         let name = self.name(index);
         let mut labels = self.labels(index);
         labels.push(Evidence {
@@ -232,6 +238,88 @@ impl Q<'_> {
             }
         }
         found
+    }
+
+    /// What is computed from `v` is used in the image's own pixel space:
+    /// compared (against a radius, an extent), measured as a distance or
+    /// a vector's length, used to read, sample or write a pixel, stored in
+    /// a buffer element at a pixel index, or returned from `from_fn`'s
+    /// closure as the pixel.
+    fn reaches_pixel_use(&self, v: ValueId) -> bool {
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![(v, 0usize)];
+        while let Some((x, depth)) = stack.pop() {
+            if depth > 16 || !seen.insert(x) {
+                continue;
+            }
+            if self.returned_from_from_fn(x) {
+                return true;
+            }
+            for &u in &self.facts.users[x] {
+                let pixel_use = match self.op(u) {
+                    Op::Binary(op, ..) => op.is_comparison(),
+                    Op::Index(_, i) => *i == x,
+                    Op::Call(_, args) => match self.effect(u) {
+                        Some(Effect::Distance | Effect::Load | Effect::Store | Effect::Sample) => {
+                            true
+                        }
+                        Some(Effect::NonNegative) => args
+                            .first()
+                            .is_some_and(|a| self.f.values[*a].ty.width >= 2),
+                        _ => false,
+                    },
+                    Op::Opaque(parts) => {
+                        parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
+                    }
+                    _ => false,
+                };
+                if pixel_use {
+                    return true;
+                }
+                stack.push((u, depth + 1));
+            }
+        }
+        false
+    }
+
+    /// `x` is the body's value of a closure passed to `from_fn`: the pixel.
+    fn returned_from_from_fn(&self, x: ValueId) -> bool {
+        self.facts.users[x].iter().any(|&l| {
+            matches!(self.op(l), Op::Lambda(items) if items.last() == Some(&x))
+                && self.facts.users[l]
+                    .iter()
+                    .any(|&c| self.effect(c) == Some(Effect::FromFn))
+        })
+    }
+
+    /// A store target that is one pixel's place: `buf[i]` with a
+    /// subscript computed from a pixel index.
+    fn per_pixel_place(&self, target: ValueId) -> bool {
+        match self.op(target) {
+            Op::Index(_, i) => self.computed_from_pixel_index(*i, 0),
+            _ => false,
+        }
+    }
+
+    fn computed_from_pixel_index(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        if let Fact::Index(i) = &self.facts.facts[v] {
+            if self.pixel_or_named(i) {
+                return true;
+            }
+        }
+        match self.op(v) {
+            Op::Use(x) | Op::Cast(x) | Op::Field(x, _) => {
+                self.computed_from_pixel_index(*x, depth + 1)
+            }
+            Op::Binary(BinOp::Add | BinOp::Mul | BinOp::Sub, a, b) => {
+                self.computed_from_pixel_index(*a, depth + 1)
+                    || self.computed_from_pixel_index(*b, depth + 1)
+            }
+            _ => false,
+        }
     }
 
     /// An extent's center, or a vector of them.
