@@ -61,3 +61,16 @@ pub fn shade_row(width: u32, aa: bool, jitter: f32) -> Vec<f32> {
     }
     out
 }
+
+// The hue is periodic; the alpha ramp across rows is not.
+pub fn example(width: usize, height: usize) -> Vec<egui::ecolor::Hsva> {
+    let mut out = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            let h = x as f32 / width as f32;
+            let a = y as f32 / height as f32; //~ missing-half-offset
+            out.push(egui::ecolor::Hsva { h, s: 1.0, v: 1.0, a });
+        }
+    }
+    out
+}

@@ -57,6 +57,10 @@ pub enum Effect {
     /// Periodic functions: their argument's half pixel changes nothing
     /// visible at pixel scale. Their values lie in `[-1, 1]`.
     Periodic,
+    /// A colour built from a hue, its first argument (`Hsva::new(h, s, v, a)`,
+    /// or the hue field of a struct literal, see [`hue_field`]): the hue is
+    /// periodic, the other arguments are not.
+    Hue,
     /// Reads a pixel or texel at an integer position (`get_pixel(x, y)`,
     /// `textureLoad(t, p, 0)`).
     Load,
@@ -175,6 +179,15 @@ const PATHS: &[(&str, Effect)] = &[
     ("distance", Effect::Distance),
     ("sin", Effect::Periodic),
     ("cos", Effect::Periodic),
+    (HUE_FIELD, Effect::Hue),
+    ("Hsva::new", Effect::Hue),
+    ("HsvaGamma::new", Effect::Hue),
+    ("Hsv::new", Effect::Hue),
+    ("Hsl::new", Effect::Hue),
+    ("Hsla::new", Effect::Hue),
+    ("Hwb::new", Effect::Hue),
+    ("Okhsv::new", Effect::Hue),
+    ("Okhsl::new", Effect::Hue),
     ("textureDimensions", Effect::Dimension(Dim::Both)),
     ("textureLoad", Effect::Load),
     ("textureSample", Effect::Sample),
@@ -271,6 +284,34 @@ const METHODS: &[(&str, Effect)] = &[
     ("get_pixel_mut", Effect::Load),
     ("put_pixel", Effect::Store),
 ];
+
+/// Colour types whose struct literal has a hue field (egui's `Hsva { h, .. }`,
+/// palette's `Hsv { hue, .. }`).
+const HUE_FIELDS: &[(&str, &str)] = &[
+    ("Hsva", "h"),
+    ("HsvaGamma", "h"),
+    ("Hsv", "hue"),
+    ("Hsva", "hue"),
+    ("Hsl", "hue"),
+    ("Hsla", "hue"),
+    ("Hwb", "hue"),
+    ("Lch", "hue"),
+    ("Okhsv", "hue"),
+    ("Okhsl", "hue"),
+    ("Oklch", "hue"),
+];
+
+/// The callee a front end wraps a struct literal's hue field in, so the
+/// field's value has a [`Effect::Hue`] use like a constructor's argument.
+pub const HUE_FIELD: &str = "{hue}";
+
+/// The hue field of the colour type `path` names, if it has one.
+pub fn hue_field(path: &str) -> Option<&'static str> {
+    HUE_FIELDS
+        .iter()
+        .find(|(ty, _)| path_matches(path, ty))
+        .map(|(_, field)| *field)
+}
 
 fn path_matches(path: &str, pattern: &str) -> bool {
     path == pattern

@@ -257,8 +257,10 @@ impl Q<'_> {
         }
         // Every use: one term of a sum that is not an angle is no hue.
         self.facts.users[v].iter().all(|&u| {
-            if self.effect(u) == Some(Effect::Periodic) {
-                return true;
+            match (self.effect(u), self.op(u)) {
+                (Some(Effect::Periodic), _) => return true,
+                (Some(Effect::Hue), Op::Call(_, args)) => return args.first() == Some(&v),
+                _ => {}
             }
             let other = match self.op(u) {
                 Op::Binary(_, a, b) => Some(if *a == v { *b } else { *a }),

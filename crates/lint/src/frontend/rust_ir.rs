@@ -712,20 +712,25 @@ impl Lowerer<'_> {
                 let span = join(self.span(&s.path), self.tok(s.brace_token.span.join()));
                 let mut fields = Vec::new();
                 let mut vs = Vec::new();
+                let path = self.resolve_path(&s.path);
+                let hue = halfpixel_flow::api::hue_field(&path);
                 for f in &s.fields {
                     let name = match &f.member {
                         syn::Member::Named(n) => n.to_string(),
                         syn::Member::Unnamed(i) => i.index.to_string(),
                     };
-                    let v = self.expr(&f.expr);
+                    let mut v = self.expr(&f.expr);
+                    if hue == Some(name.as_str()) {
+                        let callee = Callee::Path(halfpixel_flow::api::HUE_FIELD.into());
+                        v = self.push(Op::Call(callee, vec![v]), Ty::FLOAT, self.span(&f.expr));
+                    }
                     fields.push((name, v));
                     vs.push(v);
                 }
                 if let Some(rest) = &s.rest {
                     vs.push(self.expr(rest));
                 }
-                let name = self.resolve_path(&s.path);
-                let ty = type_named(name.rsplit("::").next().unwrap_or(&name));
+                let ty = type_named(path.rsplit("::").next().unwrap_or(&path));
                 let v = self.push(Op::Construct(vs), ty, span);
                 self.aggregates.insert(v, fields);
                 v
