@@ -163,10 +163,12 @@ pub fn analyze(m: &Module) -> ModuleFacts {
         .map(|f| vec![false; f.params.len()])
         .collect();
     let mut result = Vec::new();
+    // What helpers return as random samples, from their bodies: kept from
+    // round to round, so a caller sees its helpers' samples the next round.
+    let mut random: Vec<Option<Summary>> = summaries.clone();
     // Callers' facts seed callees' parameters: a few rounds reach helpers
     // of helpers.
     for round in 0..3 {
-        let mut random: Vec<Option<Summary>> = summaries.clone();
         result = m
             .functions
             .iter()
@@ -190,14 +192,16 @@ pub fn analyze(m: &Module) -> ModuleFacts {
                 a.run()
             })
             .collect();
+        let mut sampled = false;
         for (id, facts) in result.iter().enumerate() {
             if random[id].is_none() {
                 random[id] = returned_random(&m.functions[id], facts);
+                sampled |= random[id].is_some();
             }
         }
         let next = call_site_seeds(m, &result);
         let next_extents = call_site_extents(m, &result);
-        if (next == seeds && next_extents == extent_params) || round == 2 {
+        if (next == seeds && next_extents == extent_params && !sampled) || round == 2 {
             break;
         }
         seeds = next;
@@ -693,6 +697,8 @@ impl Analyzer<'_> {
                         .map(|p| self.rooted(p, v))
                         .unwrap_or(Fact::Unknown)
                 }
+                // A component of a vector of samples is one sample.
+                Fact::Random { lo, hi } if is_swizzle(&name) => Fact::Random { lo: *lo, hi: *hi },
                 Fact::Index(index) if index.width > 1 && is_swizzle(&name) => Fact::Index(Index {
                     extent: None,
                     root: v,
@@ -705,6 +711,9 @@ impl Analyzer<'_> {
             Op::Use(x) => self.facts[x].clone(),
             Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.facts[x].clone(),
             Op::Construct(parts) => {
+                if let Some(r) = self.same_random(&parts) {
+                    return r;
+                }
                 if parts.len() >= 2 && parts.len() <= 4 {
                     Fact::Tuple(parts.iter().map(|p| self.facts[*p].clone()).collect())
                 } else {
@@ -872,10 +881,35 @@ impl Analyzer<'_> {
                             hi: hi + c,
                         }
                     }
+                    // `-0.5 + rand()`, `0.5 - rand()`.
+                    (_, Fact::Random { lo, hi }) if ca.is_some() => {
+                        let c = ca.unwrap_or(0.0);
+                        if op == BinOp::Add {
+                            Fact::Random {
+                                lo: c + lo,
+                                hi: c + hi,
+                            }
+                        } else {
+                            Fact::Random {
+                                lo: c - hi,
+                                hi: c - lo,
+                            }
+                        }
+                    }
                     _ => Fact::Unknown,
                 }
             }
             BinOp::Div => {
+                if let (Some(k), Some(d)) = (self.unit_bits(a), cb) {
+                    if d == (k as f64).exp2() {
+                        return unit_sample(k);
+                    }
+                }
+                if let (Fact::Random { lo, hi }, Some(d)) = (&fa, cb) {
+                    if d != 0.0 {
+                        return scaled_random(*lo, *hi, 1.0 / d);
+                    }
+                }
                 if cb == Some(2.0) && !matches!(fa, Fact::Index(_)) {
                     return self.center(v, a);
                 }
@@ -934,6 +968,18 @@ impl Analyzer<'_> {
                 Fact::Unknown
             }
             BinOp::Mul => {
+                for (x, c) in [(a, cb), (b, ca)] {
+                    if let (Some(k), Some(c)) = (self.unit_bits(x), c) {
+                        if c == (-(k as f64)).exp2() {
+                            return unit_sample(k);
+                        }
+                    }
+                }
+                for (f, c) in [(&fa, cb), (&fb, ca)] {
+                    if let (Fact::Random { lo, hi }, Some(c)) = (f, c) {
+                        return scaled_random(*lo, *hi, c);
+                    }
+                }
                 if cb == Some(0.5) && !matches!(fa, Fact::Index(_)) {
                     return self.center(v, a);
                 }
@@ -1037,6 +1083,62 @@ impl Analyzer<'_> {
             // `let` shared with other uses).
             halved: (self.f.values[e].ty.is_float() && self.span(v).contains(self.span(e)))
                 .then(|| self.span(e)),
+        }
+    }
+
+    /// The parts of a vector are samples of one distribution: the vector
+    /// is a sample of it, component by component.
+    fn same_random(&self, parts: &[ValueId]) -> Option<Fact> {
+        let first = self.facts[*parts.first()?].clone();
+        let Fact::Random { .. } = first else {
+            return None;
+        };
+        parts[1..]
+            .iter()
+            .all(|p| self.facts[*p] == first)
+            .then_some(first)
+    }
+
+    /// `k` when `v` converts to float an unsigned integer of `k` bits
+    /// (`f32(h)`, `f32(h >> 8u)`, `f32(h & 0xffffu)`, a vector of them):
+    /// divided by `2^k`, a uniform sample in `[0, 1)` made of the bits.
+    fn unit_bits(&self, v: ValueId) -> Option<u32> {
+        match self.op(strip_use(self.f, v)) {
+            Op::Cast(x) if self.f.values[v].ty.is_float() => self.int_bits(*x, 0),
+            Op::Construct(parts) if parts.len() >= 2 => {
+                let k = self.unit_bits(parts[0])?;
+                parts[1..]
+                    .iter()
+                    .all(|p| self.unit_bits(*p) == Some(k))
+                    .then_some(k)
+            }
+            _ => None,
+        }
+    }
+
+    fn int_bits(&self, x: ValueId, depth: usize) -> Option<u32> {
+        if depth > 4 || !self.f.values[x].ty.is_unsigned() {
+            return None;
+        }
+        if matches!(self.facts[x], Fact::Index(_)) {
+            return None;
+        }
+        match self.op(strip_use(self.f, x)) {
+            Op::Binary(BinOp::Shr, a, c) => {
+                let c = self.const_of(*c)?;
+                let bits = self.int_bits(*a, depth + 1)?;
+                (c >= 1.0 && c < bits as f64).then(|| bits - c as u32)
+            }
+            Op::Binary(BinOp::BitAnd, a, m) => {
+                let m = self.const_of(*m)?;
+                let k = (m + 1.0).log2();
+                (k.fract() == 0.0 && (8.0..=32.0).contains(&k)).then(|| {
+                    let k = k as u32;
+                    self.int_bits(*a, depth + 1).map_or(k, |b| b.min(k))
+                })
+            }
+            Op::Cast(_) => None,
+            _ => Some(32),
         }
     }
 
@@ -1170,6 +1272,9 @@ impl Analyzer<'_> {
                 }
             }
             Some(Effect::VectorNew) => {
+                if let Some(r) = self.same_random(args) {
+                    return r;
+                }
                 if (2..=4).contains(&args.len()) {
                     Fact::Tuple(args.iter().map(|a| self.facts[*a].clone()).collect())
                 } else {
@@ -1398,6 +1503,31 @@ impl Analyzer<'_> {
             }
         }
         out
+    }
+}
+
+/// The sample an unsigned integer of `bits` bits makes divided by
+/// `2^bits`: in `[0, 1)`, except that above 24 bits the largest integers
+/// round to `1.0` in `f32`.
+fn unit_sample(bits: u32) -> Fact {
+    Fact::Random {
+        lo: 0.0,
+        hi: if bits > 24 { 1.0 + f64::EPSILON } else { 1.0 },
+    }
+}
+
+/// A sample in `[lo, hi)` times `c`.
+fn scaled_random(lo: f64, hi: f64, c: f64) -> Fact {
+    if c >= 0.0 {
+        Fact::Random {
+            lo: lo * c,
+            hi: hi * c,
+        }
+    } else {
+        Fact::Random {
+            lo: hi * c,
+            hi: lo * c,
+        }
     }
 }
 
