@@ -1032,3 +1032,66 @@ fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         "+-"
     );
 }
+
+#[test]
+fn a_helper_of_a_helper_returns_its_random_sample() {
+    // `unit`'s sample reaches `jitter` one round, `f` the next: the
+    // summaries are kept from round to round.
+    check(
+        "fn unit(rng: &mut impl rand::Rng) -> f32 { rng.gen::<f32>() }
+fn jitter(rng: &mut impl rand::Rng) -> f32 { unit(rng) - 0.5 }
+pub fn f(img: &mut image::GrayImage, rng: &mut impl rand::Rng) {
+    let (w, _h) = img.dimensions();
+    for x in 0..w {
+        let u = (x as f32 + jitter(rng)) / w as f32;
+        img.put_pixel(x, 0, image::Luma([(u * 255.0) as u8]));
+    }
+}",
+        &["6:corner-centered-jitter"],
+    );
+    // Moved back onto the pixel by its caller: mean 0.5.
+    check(
+        "fn unit(rng: &mut impl rand::Rng) -> f32 { rng.gen::<f32>() }
+fn jitter(rng: &mut impl rand::Rng) -> f32 { unit(rng) - 0.5 }
+pub fn f(img: &mut image::GrayImage, rng: &mut impl rand::Rng) {
+    let (w, _h) = img.dimensions();
+    for x in 0..w {
+        let u = (x as f32 + 0.5 + jitter(rng)) / w as f32;
+        img.put_pixel(x, 0, image::Luma([(u * 255.0) as u8]));
+    }
+}",
+        &[],
+    );
+}
+
+#[test]
+fn the_bits_of_an_integer_scaled_into_the_unit_interval_are_a_sample() {
+    let wgsl = |body: &str| {
+        format!(
+            "@group(0) @binding(0) var out: texture_storage_2d<rgba16float, write>;
+fn noise(p: vec2<u32>) -> f32 {{
+    let h = (p.x * 1664525u) ^ (p.y * 1013904223u);
+    return {body};
+}}
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {{
+    let dims = textureDimensions(out);
+    let u = (f32(gid.x) + noise(gid.xy) - 0.5) / f32(dims.x);
+    textureStore(out, vec2<i32>(gid.xy), vec4<f32>(u));
+}}"
+        )
+    };
+    let run = |body: &str| findings(Language::Wgsl, &wgsl(body));
+    assert_eq!(run("f32(h) / 4294967296.0"), ["9:corner-centered-jitter"]);
+    assert_eq!(
+        run("f32(h >> 8u) / 16777216.0"),
+        ["9:corner-centered-jitter"]
+    );
+    assert_eq!(
+        run("f32(h & 0xffffu) / 65536.0"),
+        ["9:corner-centered-jitter"]
+    );
+    // A scale that does not match the bits is no unit sample.
+    assert_eq!(run("f32(h >> 8u) / 4294967296.0"), Vec::<String>::new());
+    assert_eq!(run("f32(h) / 1000.0"), Vec::<String>::new());
+}

@@ -9,6 +9,7 @@ use crate::ir::*;
 use crate::names;
 
 mod corner_aligned_extent;
+mod corner_centered_jitter;
 mod index_as_position;
 mod integer_division_before_cast;
 mod missing_half_offset;
@@ -19,6 +20,7 @@ mod truncating_coordinate_cast;
 mod unclamped_texel_index;
 
 pub use corner_aligned_extent::corner_aligned_extent;
+pub use corner_centered_jitter::corner_centered_jitter;
 pub use index_as_position::index_as_position;
 pub use integer_division_before_cast::integer_division_before_cast;
 pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
@@ -41,6 +43,9 @@ pub enum FixPlan {
     /// `p + 0.5` (`sum`) → `p` (`keep`); before a truncation to a signed
     /// integer, `floor(p)` (truncation is not floor below zero).
     DropHalf { sum: Span, keep: Span, signed: bool },
+    /// `s - 0.5` (`sum`) → `s` (`keep`): a random offset moved from
+    /// `[-0.5, 0.5)` back onto the pixel, `[0, 1)`.
+    DropOffset { sum: Span, keep: Span },
     /// `i` → `min(i, E - 1)`, in the type of the conversion `target` that
     /// made the index.
     ClampToLast {
@@ -345,6 +350,8 @@ impl Q<'_> {
                     Op::Const(_) => true,
                     Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => known(*x),
                     Op::Binary(_, a, b) => known(*a) && known(*b),
+                    // WGSL's splat of a scalar operand (`uv * 2.0 - 1.0`).
+                    Op::Construct(parts) => !parts.is_empty() && parts.iter().all(|p| known(*p)),
                     // `sx - sx.floor()`: the fraction of the value itself.
                     Op::Call(_, args) => {
                         matches!(

@@ -41,6 +41,8 @@ fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
             }
         }
     }
+    let findings = halfpixel_flow::query::corner_centered_jitter(ctx.flow, ctx.facts);
+    super::flow::extend_uncovered(out, RULE.id, RULE.level, findings, ctx.source);
 }
 
 fn is_sum(a: &Analysis, id: ExprId) -> bool {

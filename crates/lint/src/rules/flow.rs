@@ -57,6 +57,21 @@ pub fn spell(
                 }],
             ))
         }
+        FixPlan::DropOffset { sum, keep } => {
+            let (_, edits) = spell(
+                &FixPlan::DropHalf {
+                    sum: *sum,
+                    keep: *keep,
+                    signed: false,
+                },
+                source,
+                language,
+            )?;
+            Some((
+                "use an offset in `[0, 1)`, which is centered on the pixel".to_string(),
+                edits,
+            ))
+        }
         FixPlan::DropHalf { sum, keep, signed } => {
             let keep_text = text(*keep);
             // The sum's own parentheses, not a call's: `(p + 0.5) as usize`.
