@@ -437,20 +437,39 @@ impl Q<'_> {
     }
 }
 
+/// The uses of a pixel position as a corner in one block (`(user,
+/// operand)`), and the centered use of another branch.
+struct BranchUses {
+    block: BlockId,
+    sibling: ValueId,
+    uses: Vec<(ValueId, ValueId)>,
+}
+
 impl Q<'_> {
-    /// Uses of one float pixel position (the same value) without the half
-    /// offset, in a branch where another branch adds `+ 0.5` to it before
-    /// using it as a position: the code's own convention is pixel centers.
+    /// Uses of one float pixel position without the half offset, in a
+    /// branch where another branch adds `+ 0.5` to it before using it as a
+    /// position: the code's own convention is pixel centers. The position
+    /// is one value with its reads, components and integer shifts
+    /// ([`Q::position_family`]).
     fn uncentered_siblings(&self) -> Vec<Finding> {
         let mut out = Vec::new();
+        let mut covered = vec![false; self.f.values.len()];
         for (v, val) in self.f.values.iter().enumerate() {
-            if matches!(val.op, Op::Use(_)) || !val.ty.is_float() {
+            if matches!(val.op, Op::Use(_)) || !val.ty.is_float() || covered[v] {
                 continue;
             }
             let Some(index) = self.pixel_position(v) else {
                 continue;
             };
-            let sites = self.use_sites(v);
+            let family = self.position_family(v);
+            for (c, &member) in covered.iter_mut().zip(&family) {
+                *c |= member;
+            }
+            let sites: Vec<(ValueId, ValueId)> = (0..family.len())
+                .filter(|&m| family[m])
+                .flat_map(|m| self.facts.users[m].iter().map(move |&u| (u, m)))
+                .filter(|&(u, _)| !family[u])
+                .collect();
             let centered: Vec<ValueId> = sites
                 .iter()
                 .filter(|&&(u, w)| self.centers(u, w))
@@ -459,20 +478,39 @@ impl Q<'_> {
             if centered.is_empty() {
                 continue;
             }
+            // One finding per block: the uses of one branch, together.
+            let mut by_block: Vec<BranchUses> = Vec::new();
             for &(u, w) in &sites {
-                if !self.used_as_position(u, w, v) {
+                if !self.used_as_position(u, w, v, &family) {
                     continue;
                 }
                 let block = self.f.values[u].block;
-                let def = self.f.values[v].block;
-                let Some(&sibling) = centered.iter().find(|&&c| {
-                    let other = self.f.values[c].block;
-                    !self.reaches(other, block, def) && !self.reaches(block, other, def)
-                }) else {
+                if let Some(entry) = by_block.iter_mut().find(|e| e.block == block) {
+                    entry.uses.push((u, w));
+                    continue;
+                }
+                let Some(&sibling) = centered
+                    .iter()
+                    .find(|&&c| self.exclusive(self.f.values[c].block, block))
+                else {
                     continue;
                 };
+                by_block.push(BranchUses {
+                    block,
+                    sibling,
+                    uses: vec![(u, w)],
+                });
+            }
+            for BranchUses { sibling, uses, .. } in by_block {
+                let (u, w) = uses[0];
                 let name = self.name_of(v, 0).unwrap_or_else(|| self.name(&index));
-                let own_span = matches!(self.op(w), Op::Use(_));
+                let own_span = uses.len() == 1 && matches!(self.op(w), Op::Use(_));
+                let read = w != v && matches!(self.op(w), Op::Use(_) | Op::Field(..));
+                let primary = match self.built_part(w, v, &family) {
+                    Some(part) => part,
+                    None if read => w,
+                    None => u,
+                };
                 let mut labels = self.labels(&index);
                 labels.push(Evidence {
                     span: self.f.values[sibling].span,
@@ -483,7 +521,7 @@ impl Q<'_> {
                     message: format!(
                         "pixel index `{name}` is used as a position without the half-pixel offset its other uses add"
                     ),
-                    primary: self.f.values[if own_span { w } else { u }].span,
+                    primary: self.f.values[primary].span,
                     primary_label: "used here as the pixel's corner".to_string(),
                     labels,
                     notes: vec![
@@ -497,6 +535,97 @@ impl Q<'_> {
             }
         }
         out
+    }
+
+    /// The values that are the pixel position `v` itself: its reads, its
+    /// components (`xy.x`), shifts by an integer (`xy.x + f32(i)`, a
+    /// neighbour) and vectors built of these (`vec2(xy.x + f32(i), xy.y)`).
+    fn position_family(&self, v: ValueId) -> Vec<bool> {
+        let mut family = vec![false; self.f.values.len()];
+        family[v] = true;
+        let mut stack = vec![v];
+        while let Some(m) = stack.pop() {
+            for &u in &self.facts.users[m] {
+                if family[u] {
+                    continue;
+                }
+                let member = match self.op(u) {
+                    Op::Use(_) | Op::Field(..) => true,
+                    Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
+                        let other = if *a == m { *b } else { *a };
+                        self.f.values[u].ty.is_float()
+                            && (self.integer_valued(other, 0)
+                                || self
+                                    .const_value(other)
+                                    .is_some_and(|k| k != 0.0 && k.fract() == 0.0))
+                    }
+                    Op::Construct(parts) => parts.iter().all(|p| family[*p]),
+                    Op::Call(_, parts) if self.effect(u) == Some(Effect::VectorNew) => {
+                        parts.iter().all(|p| family[*p])
+                    }
+                    _ => false,
+                };
+                if member {
+                    family[u] = true;
+                    stack.push(u);
+                }
+            }
+        }
+        family
+    }
+
+    /// `w` reads a component of a vector the branch builds from the
+    /// position (`my_xy.x` of `my_xy = vec2(xy.x + f32(i), xy.y)`): the
+    /// part it was built from, where the corner is taken.
+    fn built_part(&self, w: ValueId, v: ValueId, family: &[bool]) -> Option<ValueId> {
+        let Op::Field(base, component) = self.op(w) else {
+            return None;
+        };
+        let built = crate::analysis::strip_use(self.f, *base);
+        if built == v || !family[built] {
+            return None;
+        }
+        let parts = match self.op(built) {
+            Op::Construct(parts) => parts,
+            Op::Call(_, parts) if self.effect(built) == Some(Effect::VectorNew) => parts,
+            _ => return None,
+        };
+        let at = match component.as_str() {
+            "x" | "0" => 0,
+            "y" | "1" => 1,
+            "z" | "2" => 2,
+            "w" | "3" => 3,
+            _ => return None,
+        };
+        parts.get(at).copied()
+    }
+
+    /// Blocks `a` and `b` lie on different arms of one decision: neither
+    /// reaches the other without passing again the block that decides
+    /// between them (their nearest common dominator).
+    fn exclusive(&self, a: BlockId, b: BlockId) -> bool {
+        let decides = self.common_dominator(a, b);
+        !self.reaches(a, b, decides) && !self.reaches(b, a, decides)
+    }
+
+    fn common_dominator(&self, a: BlockId, b: BlockId) -> BlockId {
+        let idom = &self.facts.idom;
+        let mut above_a = vec![a];
+        let mut x = a;
+        while idom.get(x).is_some_and(|&d| d != x) {
+            x = idom[x];
+            above_a.push(x);
+        }
+        let mut y = b;
+        loop {
+            if above_a.contains(&y) {
+                return y;
+            }
+            match idom.get(y) {
+                Some(&d) if d != y => y = d,
+                _ => return Function::ENTRY,
+            }
+        }
     }
 
     /// `v` is a float pixel position: an index the code proves addresses
@@ -546,9 +675,15 @@ impl Q<'_> {
                 self.strided_pixel_index(args[0], depth + 1)
             }
             Op::Binary(BinOp::Mul, a, b) => {
+                // A literal or a module's integer constant
+                // (`PIXELS_PER_THREAD`).
                 let stride = |c: ValueId| {
                     self.const_value(c)
                         .is_some_and(|k| k >= 1.0 && k.fract() == 0.0)
+                        || (matches!(
+                            self.op(crate::analysis::strip_use(self.f, c)),
+                            Op::Global(_)
+                        ) && self.f.values[c].ty.is_int())
                 };
                 if stride(*b) && !self.f.values[v].ty.is_float() {
                     self.strided_pixel_index(*a, depth + 1)
@@ -568,23 +703,6 @@ impl Q<'_> {
         self.is_pixel(i) || names::is_pixel_index_name(&self.name(i))
     }
 
-    /// The values that use `v` or a read of it, each with the operand
-    /// (`v` or the read).
-    fn use_sites(&self, v: ValueId) -> Vec<(ValueId, ValueId)> {
-        let mut out = Vec::new();
-        let mut stack = vec![v];
-        while let Some(w) = stack.pop() {
-            for &u in &self.facts.users[w] {
-                if matches!(self.op(u), Op::Use(_)) {
-                    stack.push(u);
-                } else {
-                    out.push((u, w));
-                }
-            }
-        }
-        out
-    }
-
     /// `u` is `w + 0.5`, used as a float.
     fn centers(&self, u: ValueId, w: ValueId) -> bool {
         let Op::Binary(BinOp::Add, a, b) = self.op(u) else {
@@ -594,14 +712,15 @@ impl Q<'_> {
         self.const_value(other) == Some(0.5) && self.f.values[u].ty.is_float()
     }
 
-    /// `u` uses `w` (the position `v`, or a read of it) as a point of
+    /// `u` uses `w` (a member of the position `v`'s family) as a point of
     /// continuous space: moved by or measured against a value that is not
     /// a pixel index (whose half would cancel) nor a constant offset to a
     /// neighbour, transformed by a non-constant factor, dotted, measured,
     /// or passed to a function of the file.
-    fn used_as_position(&self, u: ValueId, w: ValueId, v: ValueId) -> bool {
+    fn used_as_position(&self, u: ValueId, w: ValueId, v: ValueId, family: &[bool]) -> bool {
         let plain_other = |o: ValueId| {
-            !self.const_of(o)
+            !family[o]
+                && !self.const_of(o)
                 && self.const_value(o).is_none()
                 && !self.vector_constant(o)
                 && !self.integer_valued(o, 0)
@@ -662,15 +781,15 @@ impl Q<'_> {
     }
 
     /// Control can go from block `from` to block `to` without passing
-    /// `def` again (one iteration of a loop that redefines the value).
-    fn reaches(&self, from: BlockId, to: BlockId, def: BlockId) -> bool {
+    /// `barrier` again (the decision between them, on a loop's next turn).
+    fn reaches(&self, from: BlockId, to: BlockId, barrier: BlockId) -> bool {
         let mut seen = vec![false; self.f.blocks.len()];
         let mut stack = vec![from];
         while let Some(b) = stack.pop() {
             if b == to {
                 return true;
             }
-            if seen[b] || (b == def && b != from) {
+            if seen[b] || (b == barrier && b != from) {
                 continue;
             }
             seen[b] = true;
