@@ -529,20 +529,35 @@ impl Server {
         }
     }
 
-    fn send_raw(&mut self, v: &Value) {
-        let text = v.to_string();
-        let r = write!(self.out, "Content-Length: {}\r\n\r\n{text}", text.len())
-            .and_then(|()| self.out.flush());
+    /// Writes one message serialized straight from `message`.
+    fn send_raw(&mut self, message: &impl serde::Serialize) {
+        let r = serde_json::to_vec(message)
+            .map_err(io::Error::from)
+            .and_then(|body| {
+                write!(self.out, "Content-Length: {}\r\n\r\n", body.len())?;
+                self.out.write_all(&body)?;
+                self.out.flush()
+            });
         if let Err(e) = r {
             eprintln!("halfpixel server: cannot write to the client: {e}");
         }
     }
 
+    /// Serializes `params` once, into the frame (a [`Notification`] would
+    /// build a `Value` tree of them first and then serialize that: for a
+    /// large file's diagnostics, most of the main thread's time).
     fn notify(&mut self, method: &str, params: impl serde::Serialize) {
-        self.send(Message::Notification(Notification::new(
-            method.to_string(),
+        #[derive(serde::Serialize)]
+        struct Frame<'a, P> {
+            jsonrpc: &'static str,
+            method: &'a str,
+            params: P,
+        }
+        self.send_raw(&Frame {
+            jsonrpc: "2.0",
+            method,
             params,
-        )));
+        });
     }
 
     fn log(&mut self, typ: lsp::MessageType, message: String) {
