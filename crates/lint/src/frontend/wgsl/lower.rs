@@ -595,22 +595,26 @@ impl<'a> Lowerer<'a> {
             (None, None) => return Span::default(),
         };
         let hay = &self.text[lo..hi];
-        let mut best = None;
-        let mut from = 0;
-        while let Some(pos) = hay[from..].find(name) {
-            let start = lo + from + pos;
+        let whole_word = |start: usize| {
             let end = start + name.len();
-            from += pos + name.len();
-            let ok = (start == 0 || !is_ident_byte(bytes[start - 1]))
-                && (end >= bytes.len() || !is_ident_byte(bytes[end]));
-            if ok {
-                best = Some(Span::new(start, end));
-                if within.is_some() {
-                    break;
-                }
-            }
-        }
-        best.unwrap_or(Span::new(hi, hi))
+            (start == 0 || !is_ident_byte(bytes[start - 1]))
+                && (end >= bytes.len() || !is_ident_byte(bytes[end]))
+        };
+        // Inside the declaration: its first whole-word occurrence; before
+        // a use: the last one, searched backwards (whole-word occurrences
+        // of an ASCII identifier never overlap, so both ways find them all).
+        let found = if within.is_some() {
+            hay.match_indices(name)
+                .map(|(pos, _)| lo + pos)
+                .find(|&start| whole_word(start))
+        } else {
+            hay.rmatch_indices(name)
+                .map(|(pos, _)| lo + pos)
+                .find(|&start| whole_word(start))
+        };
+        found.map_or(Span::new(hi, hi), |start| {
+            Span::new(start, start + name.len())
+        })
     }
 
     /// Whether `name` at `span` is followed by a `:` type annotation.
