@@ -691,6 +691,27 @@ pub fn compose(
         cache: RefCell::default(),
     };
     let pre = preprocess_with(source, defs);
+    // Nothing to resolve (no import, `override fn`, qualified path or
+    // extra name): the file alone, as the scan below would leave it.
+    if pre.imports.is_empty()
+        && pre.overrides.is_empty()
+        && extra.is_empty()
+        && !pre.text.contains("::")
+    {
+        let limit = pre.text.len();
+        let mut text = pre.text;
+        text.push('\n');
+        return Composed {
+            text,
+            limit,
+            appended: Vec::new(),
+            unresolved: Vec::new(),
+            dialect: pre.dialect,
+            module_texts: Vec::new(),
+            invalid: None,
+            hint: lib.unresolved_hint.clone(),
+        };
+    }
     let root_items: HashSet<String> = scan_items(&pre.text).into_iter().map(|i| i.name).collect();
     let scope = Scope::new(&ctx, None, &pre.imports, path, root_items);
     let toks = tokens(&pre.text);
