@@ -159,16 +159,19 @@ impl Client {
         self.wait_for(|m| {
             m["method"] == "textDocument/publishDiagnostics" && m["params"]["uri"] == uri
         })["params"]
-            .clone()
+            .take()
     }
 
     /// The diagnostics published for `uri` at `version` (earlier
     /// publications are consumed).
     pub fn diagnostics(&mut self, uri: &str, version: i64) -> Vec<Value> {
         loop {
-            let p = self.next_publish(uri);
+            let mut p = self.next_publish(uri);
             if p["version"] == version {
-                return p["diagnostics"].as_array().cloned().unwrap_or_default();
+                return match p["diagnostics"].take() {
+                    Value::Array(d) => d,
+                    _ => Vec::new(),
+                };
             }
         }
     }
