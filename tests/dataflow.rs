@@ -351,7 +351,26 @@ fn types_constants_and_library_calls_bound_the_sign() {
 }
 "
         ),
-        "+-+?+++++++--+-"
+        "+-+-+++++++--+-"
+    );
+}
+
+#[test]
+fn a_parameter_is_a_position_that_can_be_negative_not_a_factor() {
+    assert_eq!(
+        rust_signs(
+            "pub fn f(x: f32, s: f32, i: i32, n: u32) {
+    probe(x);
+    probe(x / s);
+    probe(x * s);
+    probe(n as f32 * s);
+    probe(n as f32 / s);
+    probe(i + 1);
+    probe(n);
+}
+"
+        ),
+        "--???-+"
     );
 }
 

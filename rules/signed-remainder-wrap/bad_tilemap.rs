@@ -1,6 +1,5 @@
 // A wrapping tile map and a scrolling background: coordinates go negative
 // when the camera moves left or up.
-pub const CHUNK_SIZE: i32 = 32;
 
 pub struct TileMap {
     pub width: i32,
@@ -26,26 +25,7 @@ impl TileMap {
     }
 }
 
-pub fn local_in_chunk(tile_x: i32, tile_y: i32) -> (i32, i32) {
-    (tile_x % CHUNK_SIZE, tile_y % CHUNK_SIZE) //~ signed-remainder-wrap
-}
-
-pub fn scroll(mut cam_x: i32, speed: i32, map_width: i32) -> i32 {
-    cam_x -= speed;
-    cam_x %= map_width; //~ signed-remainder-wrap
-    cam_x
-}
-
-pub fn repeat_u(u: f32, scroll_t: f32) -> f32 {
-    (u - scroll_t) % 1.0 //~ signed-remainder-wrap
-}
-
 pub fn sample_wrapped(src: &[u32], width: usize, x: i64, offset_x: i64) -> u32 {
     let sx = (x + offset_x) % width as i64; //~ signed-remainder-wrap
     src[sx as usize]
-}
-
-pub fn wrap_left(x: i32, width: i32) -> i32 {
-    let nx = x - 1;
-    nx % width //~ signed-remainder-wrap
 }

@@ -78,3 +78,15 @@ pub fn wrap_expression(x: i32, w: i32) -> i32 {
         r
     }
 }
+
+pub fn phase_of(step: i32, period: i32) -> i32 {
+    // A parameter wrapped around something no code or name calls an
+    // extent, and not used as a coordinate: a phase, not a wrap.
+    step % period
+}
+
+pub fn scaled_repeat(texels: &[u32], width: usize, x: usize, scale: f32) -> u32 {
+    // A parameter as a factor is a scale: callers pass non-negative ones.
+    let u = (x as f32 * scale).fract();
+    texels[(u * width as f32) as usize]
+}

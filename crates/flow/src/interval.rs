@@ -86,10 +86,26 @@ impl Interval {
     }
 }
 
+/// The evidence of a parameter nothing bounds: enough for a position
+/// (`world_x / TILE_SIZE`, `x + dx`), not for a factor (`u * scale`), whose
+/// callers pass a non-negative scale as a rule.
+const PARAMETER: &str = "`{text}` is a parameter nothing bounds, it can be negative";
+
+pub fn from_parameter(e: &Evidence) -> bool {
+    e.message == PARAMETER
+}
+
+/// The evidence of operands used as factors: a parameter's does not count.
+fn factor_witness(items: &[Interval]) -> Option<Evidence> {
+    items
+        .iter()
+        .find_map(|i| i.negative().filter(|e| !from_parameter(e)).cloned())
+}
+
 /// The first evidence of a negative value among operands that can be
 /// negative.
 fn witness(items: &[Interval]) -> Option<Evidence> {
-    items.iter().find_map(|i| i.negative().cloned())
+    factor_witness(items).or_else(|| items.iter().find_map(|i| i.negative().cloned()))
 }
 
 /// `x * y` of bounds, where `0 * ∞` is 0.
@@ -330,6 +346,15 @@ impl Pass<'_> {
             Op::Const(c) => Interval::point(*c, self.evidence(v, "`{text}` is negative")),
             Op::Param(n) => match self.f.params.get(*n).and_then(|p| p.builtin) {
                 Some(_) => Interval::non_negative_from(0.0),
+                // A signed or float parameter: the callers may pass
+                // anything.
+                None if ty.is_float() || ty.scalar == Scalar::Int { signed: true } => {
+                    Interval::new(
+                        f64::NEG_INFINITY,
+                        f64::INFINITY,
+                        self.evidence(v, PARAMETER),
+                    )
+                }
                 None => Interval::TOP,
             },
             Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.get(*x, b),
@@ -452,20 +477,18 @@ impl Pass<'_> {
                 }
                 let negative = if lo >= 0.0 {
                     None
-                } else if let Some(w) = x.negative() {
+                } else if let Some(w) = x.negative().filter(|e| !from_parameter(e)) {
                     Some(w.clone())
                 } else if self.point_of(&x).is_some() {
                     // `1.0 - uv.y`: a flip, not a difference of positions.
                     None
-                } else if let Some(w) = x.negative() {
-                    Some(w.clone())
                 } else {
                     match self.point_of(&y) {
                         Some(c) if c > 0.0 => Some(Evidence {
                             span: self.span(v),
                             message: format!("`{{text}}` can be negative: it subtracts {c}"),
                         }),
-                        Some(_) => None,
+                        Some(_) => x.negative().cloned(),
                         None => self.evidence(v, "`{text}` is a difference, it can be negative"),
                     }
                 };
@@ -484,10 +507,15 @@ impl Pass<'_> {
                 ];
                 let lo = c.iter().copied().fold(f64::INFINITY, f64::min);
                 let hi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                Interval::new(lo, hi, witness(&[x, y]))
+                Interval::new(lo, hi, factor_witness(&[x, y]))
             }
             BinOp::Div => {
-                let negative = witness(&[x.clone(), y.clone()]);
+                // A quotient of a position (`world_x / TILE_SIZE`) keeps
+                // the position's evidence; a divisor's parameter does not.
+                let negative = x
+                    .negative()
+                    .cloned()
+                    .or_else(|| factor_witness(std::slice::from_ref(&y)));
                 if y.lo > 0.0 || y.hi < 0.0 {
                     let c = [x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi];
                     if c.iter().all(|q| !q.is_nan()) {

@@ -131,6 +131,12 @@ pub fn axis_of_extent_name(name: &str) -> Option<&'static str> {
     })
 }
 
+/// `width`, `map_width`, `CHUNK_SIZE`, `tiles_x`: named like what a
+/// coordinate wraps around, an image's side or a tile map's.
+pub fn is_wrap_extent_name(name: &str) -> bool {
+    is_extent_name(name) || words(name).iter().any(|w| w == "chunk")
+}
+
 /// `i`, `j`, `idx`, `offset`: a counter's name, not a coordinate's.
 pub fn is_counter_name(name: &str) -> bool {
     words(name).last().is_some_and(|w| {
@@ -179,6 +185,9 @@ mod tests {
         assert!(!is_axis_extent_name("size"));
         assert!(is_image_extent_name("resolution"));
         assert!(!is_image_extent_name("TILE_SIZE"));
+        assert!(is_wrap_extent_name("CHUNK_SIZE"));
+        assert!(is_wrap_extent_name("map_width"));
+        assert!(!is_wrap_extent_name("period"));
         assert!(is_counter_name("i"));
         assert!(!is_counter_name("x"));
     }

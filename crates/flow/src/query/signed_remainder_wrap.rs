@@ -8,6 +8,7 @@ use crate::analysis::{strip_use, ModuleFacts};
 use crate::api::Effect;
 use crate::facts::{Evidence, Fact, Key};
 use crate::ir::*;
+use crate::names;
 
 /// `signed-remainder-wrap`: `a % m` where the interval of `a` says it can
 /// be negative and the code says it wraps a coordinate (`m` is an image or
@@ -78,7 +79,22 @@ impl Q<'_> {
         };
         let wraps = self.coordinate_use(v, 0).is_some()
             || (!unit && (self.facts.api_extents.contains(&mk) || extents.contains(&mk)));
-        if !wraps {
+        // Failing that, a name: `x % map_width`, `(u - t) % 1.0`; a prior
+        // only, so the fix is not safe.
+        let named = !wraps
+            && if unit {
+                let mut terms = Vec::new();
+                self.sum_terms(a, &mut terms);
+                terms.iter().any(|&(t, _)| {
+                    self.name_of(t, 0)
+                        .is_some_and(|n| names::is_unit_coordinate_name(&n))
+                })
+            } else {
+                self.name_of(md, 0)
+                    .or_else(|| self.global_name(md))
+                    .is_some_and(|n| names::is_wrap_extent_name(&n))
+            };
+        if !wraps && !named {
             return None;
         }
         // `(x % w) == 0`, `((x % w) + w) % w`, `(x + w - 1) % w`, and
@@ -125,8 +141,16 @@ impl Q<'_> {
                 "{example}; a wrapped coordinate needs the Euclidean remainder"
             )],
             fix,
-            fix_is_safe: true,
+            fix_is_safe: wraps,
         })
+    }
+
+    /// `CHUNK_SIZE`: the name of a constant declared outside the function.
+    fn global_name(&self, v: ValueId) -> Option<String> {
+        match self.op(strip_use(self.f, v)) {
+            Op::Global(g) => Some(g.rsplit("::").next().unwrap_or(g).to_string()),
+            _ => None,
+        }
     }
 
     /// `x.fract()` of a value that can be negative, used as a coordinate:
@@ -140,7 +164,8 @@ impl Q<'_> {
         let negative = self
             .facts
             .interval_at(x, f.values[v].block)
-            .negative()?
+            .negative()
+            .filter(|e| !crate::interval::from_parameter(e))?
             .clone();
         let used = self.coordinate_use(v, 0)?;
         Some(Finding {

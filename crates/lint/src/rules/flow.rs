@@ -603,7 +603,7 @@ fn spell_sign(
                     }
                 };
                 let sum = format!("(({} % {m2}) + {m2}) % {m2}", p(d), m2 = p(m));
-                if stands_alone(&source.text, *whole) {
+                if compound || stands_alone(&source.text, *whole) {
                     sum
                 } else {
                     format!("({sum})")
