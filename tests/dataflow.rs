@@ -351,7 +351,7 @@ fn types_constants_and_library_calls_bound_the_sign() {
 }
 "
         ),
-        "+-+-+++++++--+-"
+        "+-+?+++++++--+-"
     );
 }
 
@@ -359,18 +359,20 @@ fn types_constants_and_library_calls_bound_the_sign() {
 fn a_parameter_is_a_position_that_can_be_negative_not_a_factor() {
     assert_eq!(
         rust_signs(
-            "pub fn f(x: f32, s: f32, i: i32, n: u32) {
+            "pub fn f(x: i32, s: i32, v: f32, n: u32) {
     probe(x);
     probe(x / s);
     probe(x * s);
-    probe(n as f32 * s);
-    probe(n as f32 / s);
-    probe(i + 1);
+    probe(n as i32 * s);
+    probe(n as i32 / s);
+    probe(x + 1);
+    probe(v);
+    probe(v - 0.5);
     probe(n);
 }
 "
         ),
-        "--???-+"
+        "--???-?-+"
     );
 }
 

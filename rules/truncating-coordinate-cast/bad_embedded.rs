@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // A tile-map shader written inline in Rust, passed to wgpu.
 use std::borrow::Cow;
 

@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // Wu's antialiased lines and bilinear taps that split a coordinate into a
 // pixel and a coverage weight with `as i32` and `fract()`.
 
@@ -41,8 +42,8 @@ pub fn scroll_from_zero(step: f32, out: &mut Vec<(i32, f32)>) {
     let mut x = 0.0;
     for _ in 0..4 {
         let i = x as i32; //~ truncating-coordinate-cast
-        x -= step;
         out.push((i, x.fract()));
+        x -= step;
     }
 }
 

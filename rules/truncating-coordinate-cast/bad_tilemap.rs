@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // Tile maps, chunked worlds and mouse picking that truncate a signed
 // position to a tile coordinate.
 use bevy::prelude::*;

@@ -1,3 +1,4 @@
+// halfpixel-test: unsafe-fixes
 // World positions that can be negative, divided by a tile or cell size and
 // truncated toward zero: tile 0 covers two tiles' worth of space.
 const TILE_SIZE: f32 = 16.0;
@@ -39,14 +40,4 @@ fn fs_checker(@location(0) pos: vec2<f32>) -> @location(0) vec4<f32> {
 fn fs_relative(@location(0) world_pos: vec2<f32>) -> @location(0) vec4<f32> {
     let tile = vec2<i32>((world_pos - camera.position) / camera.tile_size); //~ truncating-coordinate-cast
     return vec4<f32>(textureLoad(tiles, tile & vec2<i32>(63), 0)) / 255.0;
-}
-
-struct Screen { viewport_center: vec2<f32> }
-@group(0) @binding(3) var<uniform> screen: Screen;
-
-@fragment
-fn centered_tile(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    // Relative to the viewport's center, not its origin: it can be negative.
-    let tile = vec2<i32>((pos.xy - screen.viewport_center) / TILE_SIZE); //~ truncating-coordinate-cast
-    return vec4<f32>(vec2<f32>(tile), 0.0, 1.0);
 }

@@ -283,6 +283,8 @@ const METHODS: &[(&str, Effect)] = &[
     ("get_pixel", Effect::Load),
     ("get_pixel_mut", Effect::Load),
     ("put_pixel", Effect::Store),
+    ("unsafe_get_pixel", Effect::Load),
+    ("unsafe_put_pixel", Effect::Store),
 ];
 
 /// Colour types whose struct literal has a hue field (egui's `Hsva { h, .. }`,

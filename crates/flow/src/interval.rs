@@ -86,9 +86,9 @@ impl Interval {
     }
 }
 
-/// The evidence of a parameter nothing bounds: enough for a position
-/// (`world_x / TILE_SIZE`, `x + dx`), not for a factor (`u * scale`), whose
-/// callers pass a non-negative scale as a rule.
+/// The evidence of a signed parameter nothing bounds: enough for a
+/// position (`x + dx`), not for a factor (`n * scale`), whose callers pass
+/// a non-negative scale as a rule.
 const PARAMETER: &str = "`{text}` is a parameter nothing bounds, it can be negative";
 
 pub fn from_parameter(e: &Evidence) -> bool {
@@ -346,15 +346,14 @@ impl Pass<'_> {
             Op::Const(c) => Interval::point(*c, self.evidence(v, "`{text}` is negative")),
             Op::Param(n) => match self.f.params.get(*n).and_then(|p| p.builtin) {
                 Some(_) => Interval::non_negative_from(0.0),
-                // A signed or float parameter: the callers may pass
-                // anything.
-                None if ty.is_float() || ty.scalar == Scalar::Int { signed: true } => {
-                    Interval::new(
-                        f64::NEG_INFINITY,
-                        f64::INFINITY,
-                        self.evidence(v, PARAMETER),
-                    )
-                }
+                // A signed integer parameter: the type says the callers
+                // may pass a negative value (a float parameter is signed
+                // by default, not by choice: `frag_coord: vec2<f32>`).
+                None if ty.scalar == Scalar::Int { signed: true } => Interval::new(
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    self.evidence(v, PARAMETER),
+                ),
                 None => Interval::TOP,
             },
             Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.get(*x, b),
@@ -484,6 +483,8 @@ impl Pass<'_> {
                     None
                 } else {
                     match self.point_of(&y) {
+                        // `n - 1` of a parameter: what it says of `n`.
+                        Some(c) if c > 0.0 && x.negative().is_some() => x.negative().cloned(),
                         Some(c) if c > 0.0 => Some(Evidence {
                             span: self.span(v),
                             message: format!("`{{text}}` can be negative: it subtracts {c}"),

@@ -137,6 +137,79 @@ pub fn is_wrap_extent_name(name: &str) -> bool {
     is_extent_name(name) || words(name).iter().any(|w| w == "chunk")
 }
 
+/// `TILE_SIZE`, `cell_width`, `voxel_size`, `chunk`: named like the size
+/// of a tile, cell or chunk.
+pub fn is_cell_size_name(name: &str) -> bool {
+    let last_part = name
+        .rsplit(['.', ':'])
+        .find(|s| !s.is_empty())
+        .unwrap_or(name);
+    let ws = words(last_part);
+    let Some(last) = ws.last() else {
+        return false;
+    };
+    let tileish = |w: &String| {
+        matches!(
+            w.as_str(),
+            "tile" | "cell" | "chunk" | "grid" | "voxel" | "sector" | "block" | "region"
+        )
+    };
+    let sizeish = matches!(
+        last.as_str(),
+        "size" | "width" | "height" | "w" | "h" | "dim" | "side" | "extent" | "spacing" | "pitch"
+    );
+    (sizeish && ws[..ws.len() - 1].iter().any(tileish)) || (ws.len() == 1 && tileish(last))
+}
+
+/// `world_x`, `pos`, `player.position`, `translation.x`: named like a
+/// position in an unbounded space; not a screen, cursor or pixel position,
+/// nor a size.
+pub fn is_world_position_name(name: &str) -> bool {
+    let ws = words(&name.replace(['.', ':'], "_"));
+    let worldish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "world" | "translation" | "pos" | "position" | "camera" | "cam" | "player" | "entity"
+        )
+    });
+    let screenish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "screen"
+                | "window"
+                | "cursor"
+                | "mouse"
+                | "pixel"
+                | "viewport"
+                | "ui"
+                | "texel"
+                | "size"
+                | "width"
+                | "height"
+                | "len"
+                | "count"
+                | "index"
+                | "idx"
+        )
+    });
+    worldish && !screenish
+}
+
+/// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
+/// box, not a position.
+pub fn is_span_pair(hi: &str, lo: &str) -> bool {
+    const PAIRS: [(&str, &str); 4] = [
+        ("max", "min"),
+        ("right", "left"),
+        ("bottom", "top"),
+        ("far", "near"),
+    ];
+    let ws = words(&hi.replace('.', "_"));
+    PAIRS
+        .iter()
+        .any(|(h, l)| ws.iter().any(|w| w == h) && hi.replace(h, l) == lo)
+}
+
 /// `i`, `j`, `idx`, `offset`: a counter's name, not a coordinate's.
 pub fn is_counter_name(name: &str) -> bool {
     words(name).last().is_some_and(|w| {
@@ -188,6 +261,14 @@ mod tests {
         assert!(is_wrap_extent_name("CHUNK_SIZE"));
         assert!(is_wrap_extent_name("map_width"));
         assert!(!is_wrap_extent_name("period"));
+        assert!(is_cell_size_name("TILE_SIZE"));
+        assert!(is_cell_size_name("self.cell_size"));
+        assert!(!is_cell_size_name("zoom"));
+        assert!(is_world_position_name("world_x"));
+        assert!(is_world_position_name("transform.translation.x"));
+        assert!(!is_world_position_name("cursor_x"));
+        assert!(is_span_pair("bounds.max.x", "bounds.min.x"));
+        assert!(!is_span_pair("end.x", "start.x"));
         assert!(is_counter_name("i"));
         assert!(!is_counter_name("x"));
     }

@@ -86,6 +86,13 @@ pub enum FixPlan {
     },
     /// Rust's `x.fract()` (`f32::fract(x)`) → `x.rem_euclid(1.0)`.
     FractToRemEuclid { call: Span, arg: Span },
+    /// A coordinate split into a pixel and a weight: floor each cast
+    /// operand, and each Rust `x.fract()` (`call` of `arg`) → `x - x.floor()`.
+    SplitToFloor {
+        /// A `Floor` or `TruncToFloor` plan per cast.
+        floors: Vec<FixPlan>,
+        fracts: Vec<(Span, Span)>,
+    },
 }
 
 /// A marker the caller replaces by the source text of `s` (messages and

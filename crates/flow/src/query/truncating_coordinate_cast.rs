@@ -4,8 +4,9 @@
 use super::{Finding, FixPlan, Q};
 use crate::analysis::{strip_use, ModuleFacts};
 use crate::api::Effect;
-use crate::facts::Evidence;
+use crate::facts::{Evidence, Fact, Key};
 use crate::ir::*;
+use crate::names;
 
 const NOTE: &str = "cell `i` covers `[i, i + 1)`: -0.25 lies in cell -1 but truncates to cell 0, so cell 0 covers twice its share of space; `floor` keeps every cell the same size";
 
@@ -17,6 +18,8 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
     let mut out = Vec::new();
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
+        // The casts no other form reports, by the key of what they truncate.
+        let mut unreported: Vec<(Key, ValueId, ValueId)> = Vec::new();
         for block in &f.blocks {
             for &v in &block.values {
                 let operand = match &f.values[v].op {
@@ -31,14 +34,20 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
                 };
                 let to = f.values[v].ty;
                 let signed = to.scalar == Scalar::Int { signed: true };
-                if !signed || !f.values[operand].ty.is_float() {
+                let from = f.values[operand].ty;
+                if !signed || !(from.is_float() || from.scalar == Scalar::Unknown) {
                     continue;
                 }
-                if let Some(finding) = q.truncation(v, operand) {
-                    out.push(finding);
+                match q.truncation(v, operand) {
+                    Some(finding) => out.push(finding),
+                    None => {
+                        let value = q.through_trunc(operand);
+                        unreported.push((ff.keys[value], v, operand));
+                    }
                 }
             }
         }
+        out.extend(q.splits(&unreported));
     }
     out
 }
@@ -67,12 +76,37 @@ impl Q<'_> {
         if self.integral(value, 0) {
             return None;
         }
-        let negative = self
-            .facts
-            .interval_at(value, f.values[v].block)
-            .negative()?
-            .clone();
-        let (used, wrap) = self.wrapped_use(v, None, 0)?;
+        let interval = self.facts.interval_at(value, f.values[v].block);
+        if interval.non_negative() {
+            return None;
+        }
+        let wrapped = match interval.negative() {
+            Some(_) if f.values[operand].ty.is_float() => self.wrapped_use(v, None, 0),
+            _ => None,
+        };
+        if let Some(found) = self.offset_tested(v, &plan, how) {
+            return Some(found);
+        }
+        // No evidence, but a texture read or a wrap of a value named like a
+        // world position (`world_pos / TILE_SIZE`, the constant splatted):
+        // a name only, so the fix is not safe.
+        let named_world = interval.negative().is_none()
+            && f.values[operand].ty.is_float()
+            && self.named_like(value, names::is_world_position_name);
+        let wrapped = match wrapped {
+            None if named_world => self.wrapped_use(v, None, 0),
+            w => w,
+        };
+        let negative = interval.negative().cloned().or_else(|| {
+            named_world.then(|| Evidence {
+                span: f.values[value].span,
+                message: "`{text}` is named like a world position, which can be negative"
+                    .to_string(),
+            })
+        });
+        let (Some(negative), Some((used, wrap))) = (negative, wrapped) else {
+            return self.binned(v, value, plan, how, interval.negative().cloned());
+        };
         let mut labels = vec![negative];
         if let Some(w) = wrap {
             labels.push(Evidence {
@@ -105,8 +139,398 @@ impl Q<'_> {
                 }
                 plan => Some(plan),
             },
+            fix_is_safe: !named_world,
+        })
+    }
+
+    /// The value, its numerator, or what it is a field or element of, is
+    /// named so that `test` holds.
+    fn named_like(&self, v: ValueId, test: fn(&str) -> bool) -> bool {
+        let mut v = match self.op(strip_use(self.f, v)) {
+            Op::Binary(BinOp::Div | BinOp::Mul, n, _) => *n,
+            _ => v,
+        };
+        for _ in 0..8 {
+            let name = self.name_of(v, 0).or_else(|| match self.op(v) {
+                Op::Global(g) => Some(g.rsplit("::").next().unwrap_or(g).to_string()),
+                _ => None,
+            });
+            if name.is_some_and(|n| test(&n)) {
+                return true;
+            }
+            match self.op(v) {
+                Op::Use(x) | Op::Index(x, _) | Op::Field(x, _) => v = *x,
+                _ => return false,
+            }
+        }
+        false
+    }
+
+    /// `(world_x / TILE_SIZE) as i32`, `(p * inv_cell) as i32`: a position
+    /// that can be negative divided by a size (not a literal), so the
+    /// quotient is a cell coordinate. Truncation and floor agree when the
+    /// integer is clamped at zero next.
+    fn binned(
+        &self,
+        v: ValueId,
+        value: ValueId,
+        plan: FixPlan,
+        how: &str,
+        negative: Option<Evidence>,
+    ) -> Option<Finding> {
+        let f = self.f;
+        let size = self.cell_size(value)?;
+        if self.clamped_at_zero(v, 0) || self.box_span(value) {
+            return None;
+        }
+        // Only a difference (an offset, a dot product…) of a float says by
+        // code that the quotient can be negative. A parameter nothing
+        // bounds, a value of unknown type or from a buffer is a position
+        // only by its name (`pos_x / zoom`, `view_width / tile_size` are
+        // not), and so is the cell size: such a finding gets no safe fix.
+        let weak = negative
+            .as_ref()
+            .is_none_or(crate::interval::from_parameter)
+            || !f.values[value].ty.is_float();
+        let numerator = match self.op(strip_use(f, value)) {
+            Op::Binary(_, n, _) => *n,
+            _ => value,
+        };
+        if weak
+            && !(self.named_like(value, names::is_world_position_name)
+                && self.named_like(size, names::is_cell_size_name))
+        {
+            return None;
+        }
+        let negative = negative.unwrap_or_else(|| Evidence {
+            span: f.values[numerator].span,
+            message: "`{text}` is named like a world position, which can be negative".to_string(),
+        });
+        Some(Finding {
+            rule: "truncating-coordinate-cast",
+            message:
+                "`{primary}` truncates a cell coordinate that can be negative toward zero instead of flooring it"
+                    .to_string(),
+            primary: f.values[v].span,
+            primary_label: how.to_string(),
+            labels: vec![
+                negative,
+                Evidence {
+                    span: f.values[size].span,
+                    message: "divided by the cell size `{text}` here".to_string(),
+                },
+            ],
+            notes: vec![NOTE.to_string()],
+            fix: match plan {
+                FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
+                    if !f.values[v].span.contains(s) =>
+                {
+                    None
+                }
+                plan => Some(plan),
+            },
+            fix_is_safe: !weak,
+        })
+    }
+
+    /// `let d = r as i32 + rmax; if d >= 0 { acc.put_pixel(d as u32, …) }`:
+    /// the code shifts the truncated value and tests the sum against zero,
+    /// so it expects the value below zero, where truncation moves it one
+    /// bin up (bin 0 gets twice its share).
+    fn offset_tested(&self, v: ValueId, plan: &FixPlan, how: &str) -> Option<Finding> {
+        let f = self.f;
+        if !f.values[v].ty.is_int() || f.values[v].ty.width > 1 {
+            return None;
+        }
+        let zero_tested = self.zero_tested();
+        let sum = self.facts.users[v].iter().copied().find(|&u| {
+            matches!(self.op(u), Op::Binary(BinOp::Add, a, b)
+                if (*a == v || *b == v) && self.constant(if *a == v { *b } else { *a }).is_none())
+                && zero_tested.contains(&self.facts.keys[u])
+        })?;
+        let used = self.coordinate_use(sum, 0)?;
+        let test = f.values.iter().position(|x| {
+            matches!(x.op, Op::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r)
+                if (self.facts.keys[l] == self.facts.keys[sum] && self.constant(r) == Some(0.0))
+                    || (self.facts.keys[r] == self.facts.keys[sum] && self.constant(l) == Some(0.0)))
+        })?;
+        Some(Finding {
+            rule: "truncating-coordinate-cast",
+            message:
+                "`{primary}` truncates a coordinate the code expects below zero toward zero instead of flooring it"
+                    .to_string(),
+            primary: f.values[v].span,
+            primary_label: how.to_string(),
+            labels: vec![
+                Evidence {
+                    span: f.values[test].span,
+                    message: "`{text}`: the code tests the shifted value against zero, so it expects negatives".to_string(),
+                },
+                Evidence {
+                    span: f.values[used].span,
+                    message: "used as a coordinate here".to_string(),
+                },
+            ],
+            notes: vec![NOTE.to_string()],
+            fix: match plan {
+                FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
+                    if !f.values[v].span.contains(*s) =>
+                {
+                    None
+                }
+                plan => Some(plan.clone()),
+            },
             fix_is_safe: true,
         })
+    }
+
+    /// `(bounds.max.x - bounds.min.x) / tile_size`: the size of a box.
+    fn box_span(&self, value: ValueId) -> bool {
+        let Op::Binary(_, n, _) = self.op(strip_use(self.f, value)) else {
+            return false;
+        };
+        match self.op(strip_use(self.f, *n)) {
+            Op::Binary(BinOp::Sub, hi, lo) => match (self.name_of(*hi, 0), self.name_of(*lo, 0)) {
+                (Some(h), Some(l)) => names::is_span_pair(&h, &l),
+                _ => false,
+            },
+            _ => false,
+        }
+    }
+
+    /// The size `value` divides by: `n / size` with a size that is not a
+    /// literal, or `n * inv` with `inv = 1.0 / size`.
+    fn cell_size(&self, value: ValueId) -> Option<ValueId> {
+        let sized = |d: ValueId| {
+            self.constant(d).is_none() && self.facts.interval_at(d, self.f.values[d].block).hi > 0.0
+        };
+        match self.op(strip_use(self.f, value)) {
+            Op::Binary(BinOp::Div, _, d) if sized(*d) => Some(*d),
+            Op::Binary(BinOp::Mul, a, b) => {
+                [*a, *b]
+                    .into_iter()
+                    .find_map(|r| match self.op(strip_use(self.f, r)) {
+                        Op::Binary(BinOp::Div, one, d)
+                            if self.constant(*one) == Some(1.0) && sized(*d) =>
+                        {
+                            Some(*d)
+                        }
+                        _ => None,
+                    })
+            }
+            _ => None,
+        }
+    }
+
+    /// `v.max(0)`, `v.clamp(0, n)`: the integer is clamped at zero next.
+    fn clamped_at_zero(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 4 {
+            return false;
+        }
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Use(_) => self.clamped_at_zero(u, depth + 1),
+            Op::Call(_, args) => match (self.effect(u), args.as_slice()) {
+                (Some(Effect::Max), [a, b]) => {
+                    let other = if *a == v { *b } else { *a };
+                    self.constant(other).is_some_and(|c| c >= 0.0)
+                }
+                (Some(Effect::Clamp), [x, lo, _]) if *x == v => {
+                    self.constant(*lo).is_some_and(|c| c >= 0.0)
+                }
+                (Some(Effect::Convert | Effect::Unwrap), _) => self.clamped_at_zero(u, depth + 1),
+                _ => false,
+            },
+            _ => false,
+        })
+    }
+
+    /// `x` of `x.trunc()`, `trunc(x)`; else the operand itself.
+    fn through_trunc(&self, operand: ValueId) -> ValueId {
+        let inner = strip_use(self.f, operand);
+        match (self.effect(inner), self.op(inner)) {
+            (Some(Effect::Trunc), Op::Call(_, args)) if !args.is_empty() => args[0],
+            _ => operand,
+        }
+    }
+
+    /// `plot(x, fy as i32, 1.0 - fy.fract())`: a coordinate split into a
+    /// pixel and a coverage weight (Wu's lines, bilinear taps). Rust's
+    /// `fract` truncates too, so a negative coordinate lands on the wrong
+    /// pixel with weights outside `[0, 1]`. One finding per coordinate.
+    fn splits(&self, casts: &[(Key, ValueId, ValueId)]) -> Vec<Finding> {
+        let f = self.f;
+        let mut out = Vec::new();
+        let mut done: Vec<Key> = Vec::new();
+        for &(key, first, _) in casts {
+            if done.contains(&key) {
+                continue;
+            }
+            done.push(key);
+            let group: Vec<(ValueId, ValueId)> = casts
+                .iter()
+                .filter(|c| c.0 == key)
+                .map(|c| (c.1, c.2))
+                .collect();
+            // A sign test before the pixel is used handles the negative
+            // side (`if pos.is_sign_negative() { (trunc - 1, fract + 1.0) }`).
+            let first_use = group
+                .iter()
+                .flat_map(|&(c, _)| self.facts.users[c].iter().copied())
+                .min()
+                .unwrap_or(ValueId::MAX);
+            if self.sign_tests(key).into_iter().any(|t| t < first_use) {
+                continue;
+            }
+            let fracts: Vec<(ValueId, ValueId)> = (0..f.values.len())
+                .filter(|&u| self.effect(u) == Some(Effect::FractTrunc))
+                .filter_map(|u| match self.op(u) {
+                    Op::Call(_, args) if args.len() == 1 && self.facts.keys[args[0]] == key => {
+                        Some((u, args[0]))
+                    }
+                    _ => None,
+                })
+                .collect();
+            if fracts.is_empty() {
+                continue;
+            }
+            let value = self.through_trunc(group[0].1);
+            if self.integral(value, 0) || self.seeded_unsigned(value) {
+                continue;
+            }
+            let Some(negative) = self
+                .facts
+                .interval_at(value, f.values[first].block)
+                .negative()
+                .cloned()
+            else {
+                continue;
+            };
+            // What says it is a coordinate: the code (a pixel index beside
+            // it, a subscript), else only its name.
+            let by_code = group.iter().any(|&(c, _)| {
+                self.beside_pixel_index(c, 0) || self.coordinate_use(c, 0).is_some()
+            });
+            let named = self
+                .name_of(value, 0)
+                .is_some_and(|n| names::is_pixel_index_name(&n));
+            if !by_code && !named {
+                continue;
+            }
+            let mut labels: Vec<Evidence> = group[1..]
+                .iter()
+                .map(|&(c, _)| Evidence {
+                    span: f.values[c].span,
+                    message: "truncated here too".to_string(),
+                })
+                .collect();
+            labels.extend(fracts.iter().map(|&(u, _)| Evidence {
+                span: f.values[u].span,
+                message: "`fract()` truncates too: it is the weight of that pixel".to_string(),
+            }));
+            labels.push(negative);
+            let floors = group
+                .iter()
+                .map(|&(_, o)| {
+                    let value = self.through_trunc(o);
+                    if value == o {
+                        FixPlan::Floor {
+                            operand: f.values[o].span,
+                        }
+                    } else {
+                        FixPlan::TruncToFloor {
+                            call: f.values[strip_use(f, o)].span,
+                            arg: f.values[value].span,
+                        }
+                    }
+                })
+                .collect::<Vec<_>>();
+            let inside = group
+                .iter()
+                .all(|&(c, o)| f.values[c].span.contains(f.values[o].span));
+            out.push(Finding {
+                rule: "truncating-coordinate-cast",
+                message: format!(
+                    "coordinate `{}` is split into a pixel and a weight by truncation instead of floor",
+                    super::text_of(f.values[value].span)
+                ),
+                primary: f.values[first].span,
+                primary_label: "`as` truncates toward zero: -0.8 becomes 0, not -1".to_string(),
+                labels,
+                notes: vec![
+                    "for -0.8 the pixel is 0 with weight 1.8 and its neighbour 1 with weight -0.8; with `floor` it is pixel -1 with weight 0.8 and pixel 0 with 0.2".to_string(),
+                ],
+                fix: (inside && !self.literal_seed(value)).then(|| FixPlan::SplitToFloor {
+                    floors,
+                    fracts: fracts
+                        .iter()
+                        .map(|&(u, a)| (f.values[u].span, f.values[a].span))
+                        .collect(),
+                }),
+                fix_is_safe: by_code,
+            });
+        }
+        out
+    }
+
+    /// The comparisons of `key` with zero and its sign tests, in order.
+    fn sign_tests(&self, key: Key) -> Vec<ValueId> {
+        let keys = &self.facts.keys;
+        (0..self.f.values.len())
+            .filter(|&t| match self.op(t) {
+                Op::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
+                    (keys[*l] == key && self.constant(*r) == Some(0.0))
+                        || (keys[*r] == key && self.constant(*l) == Some(0.0))
+                }
+                Op::Call(_, args) => {
+                    matches!(self.effect(t), Some(Effect::SignTest { .. }))
+                        && args.first().is_some_and(|a| keys[*a] == key)
+                }
+                _ => false,
+            })
+            .collect()
+    }
+
+    /// `plot(x, fy as i32 + 1, …)`: the cast is an argument next to a pixel
+    /// index or a loop counter.
+    fn beside_pixel_index(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 4 {
+            return false;
+        }
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Use(_) => self.beside_pixel_index(u, depth + 1),
+            Op::Binary(BinOp::Add | BinOp::Sub, _, r) if self.constant(*r).is_some() => {
+                self.beside_pixel_index(u, depth + 1)
+            }
+            Op::Call(_, args) => args.iter().any(|&o| {
+                o != v
+                    && (matches!(self.facts.facts[o], Fact::Index(_))
+                        || matches!(self.op(strip_use(self.f, o)), Op::Next(_)))
+            }),
+            _ => false,
+        })
+    }
+
+    /// `let mut fy = y0 as f32; … fy += gradient`: a line from an unsigned
+    /// row, which stays between its unsigned endpoints.
+    fn seeded_unsigned(&self, v: ValueId) -> bool {
+        match self.op(strip_use(self.f, v)) {
+            Op::Phi(ins) => ins.iter().any(|&(_, x)| {
+                matches!(self.op(strip_use(self.f, x)),
+                    Op::Cast(i) if self.f.values[*i].ty.is_unsigned())
+            }),
+            _ => false,
+        }
+    }
+
+    /// `let mut x = 0.0;`: a literal seed leaves the float type to
+    /// inference, where rustc cannot call `floor`.
+    fn literal_seed(&self, v: ValueId) -> bool {
+        match self.op(strip_use(self.f, v)) {
+            Op::Phi(ins) => ins
+                .iter()
+                .any(|&(_, x)| matches!(self.op(strip_use(self.f, x)), Op::Const(_))),
+            _ => false,
+        }
     }
 
     /// Already a whole number: `x.floor()`, `x.round() + 1.0`.

@@ -117,7 +117,8 @@ pub fn spell(
         FixPlan::Floor { .. }
         | FixPlan::TruncToFloor { .. }
         | FixPlan::RemEuclid { .. }
-        | FixPlan::FractToRemEuclid { .. } => spell_sign(plan, source, language),
+        | FixPlan::FractToRemEuclid { .. }
+        | FixPlan::SplitToFloor { .. } => spell_sign(plan, source, language),
         FixPlan::ClampToLast {
             target,
             extent,
@@ -638,6 +639,35 @@ fn spell_sign(
                 )]
             };
             Some(("use the Euclidean remainder".to_string(), edits))
+        }
+        FixPlan::SplitToFloor { floors, fracts } => {
+            let mut edits = Vec::new();
+            for plan in floors {
+                edits.extend(spell_sign(plan, source, language)?.1);
+            }
+            for (call, arg) in fracts {
+                let a = text(*arg);
+                let recv = if is_postfix_operand(a) {
+                    a.to_string()
+                } else {
+                    format!("({a})")
+                };
+                let weight = format!("{a} - {recv}.floor()");
+                edits.push(edit(
+                    call.start,
+                    call.end,
+                    if stands_alone(&source.text, *call) {
+                        weight
+                    } else {
+                        format!("({weight})")
+                    },
+                ));
+            }
+            Some((
+                "floor the coordinate before the cast and take `x - x.floor()` as the weight"
+                    .to_string(),
+                edits,
+            ))
         }
         _ => None,
     }

@@ -47,20 +47,6 @@ impl<'a> Analysis<'a> {
         id
     }
 
-    /// Does the function use `extent + 1` as a row stride of a subscript
-    /// (`heights[j * (size + 1) + i]`)? Then its grid has `extent + 1`
-    /// points a row: vertices or pixel corners, which `0` and `extent` both
-    /// address.
-    pub fn strides_past_extent(&self, extent: &Extent) -> bool {
-        let strides = &self.facts().strides;
-        // `dims.x + 1u` strides a grid of `dims`.
-        strides.contains(&extent.key)
-            || strides.iter().any(|k| {
-                k.strip_prefix(extent.key.as_str())
-                    .is_some_and(|c| c.starts_with('.'))
-            })
-    }
-
     /// `E` when `id` is `(E + 1) * …` inside a subscript.
     pub(super) fn row_stride(&self, id: ExprId) -> Option<String> {
         let ExprKind::Binary(BinOp::Mul, l, r) = self.kind(id) else {
@@ -81,13 +67,6 @@ impl<'a> Analysis<'a> {
             }
         }
         None
-    }
-
-    /// Is the only evidence for this index that it is an integer parameter
-    /// named like a coordinate? Nothing bounds it by the extent then.
-    pub fn is_parameter_index(&self, index: &Index) -> bool {
-        self.index_binding(index.expr)
-            .is_some_and(|b| self.binding(b).origin == Origin::Param)
     }
 
     /// The binding an index expression reads, looking through conversions.

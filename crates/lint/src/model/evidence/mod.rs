@@ -9,7 +9,6 @@
 mod mapping;
 mod names;
 mod random;
-mod sampling;
 mod tables;
 
 pub use names::*;
@@ -820,12 +819,6 @@ impl<'a> Analysis<'a> {
         self.facts().sign_tested.contains_key(&b)
     }
 
-    /// [`Self::sign_tested`] by a test written before `at` (a byte offset):
-    /// a test after a cast does not guard the cast.
-    pub fn sign_tested_before(&self, b: BindingId, at: usize) -> bool {
-        self.facts().sign_tested.get(&b).is_some_and(|t| *t < at)
-    }
-
     /// The binding whose sign the expression `id` tests, if it is such a test.
     fn sign_test(&self, id: ExprId) -> Option<BindingId> {
         match self.kind(id) {
@@ -937,33 +930,6 @@ impl<'a> Analysis<'a> {
             .get(&id)
             .map_or(&[], Vec::as_slice)
     }
-
-    /// The chain of literal operations applied to `root` on the way up, for
-    /// quantifying the error: `2.0 * (x / w) - 1.0` → [Mul 2, Sub 1].
-    pub fn literal_chain(&self, root: ExprId) -> Vec<(BinOp, f64, bool)> {
-        let mut chain = Vec::new();
-        let mut id = root;
-        while let Some(p) = self.f.parent(id) {
-            match self.kind(p) {
-                ExprKind::Paren(_) => {}
-                ExprKind::Neg(_) => chain.push((BinOp::Mul, -1.0, false)),
-                ExprKind::Binary(
-                    op @ (BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div),
-                    l,
-                    r,
-                ) => {
-                    let (other, value_on_left) = if *l == id { (*r, false) } else { (*l, true) };
-                    match self.literal(other) {
-                        Some(v) => chain.push((*op, v, value_on_left)),
-                        None => break,
-                    }
-                }
-                _ => break,
-            }
-            id = p;
-        }
-        chain
-    }
 }
 
 /// The factors of a product, each with whether it divides.
@@ -983,19 +949,4 @@ impl Factors {
             self.num.push(id)
         }
     }
-}
-
-pub fn apply_chain(mut v: f64, chain: &[(BinOp, f64, bool)]) -> f64 {
-    for &(op, c, c_on_left) in chain {
-        v = match (op, c_on_left) {
-            (BinOp::Add, _) => v + c,
-            (BinOp::Sub, false) => v - c,
-            (BinOp::Sub, true) => c - v,
-            (BinOp::Mul, _) => v * c,
-            (BinOp::Div, false) => v / c,
-            (BinOp::Div, true) => c / v,
-            _ => v,
-        };
-    }
-    v
 }

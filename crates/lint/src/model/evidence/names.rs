@@ -267,32 +267,3 @@ pub(super) fn same_last_word(a: &str, b: &str) -> bool {
         _ => false,
     }
 }
-
-/// Names of tile/cell/chunk sizes: `TILE_SIZE`, `cell_size`, `chunk_width`,
-/// `grid_spacing`, `self.tile_w`.
-pub fn is_tile_size_name(name: &str) -> bool {
-    let ws = words(name);
-    let Some(last) = ws.last() else { return false };
-    let tileish = |w: &String| {
-        matches!(
-            w.as_str(),
-            "tile" | "cell" | "chunk" | "grid" | "voxel" | "sector" | "block" | "region"
-        )
-    };
-    let sizeish = matches!(
-        last.as_str(),
-        "size"
-            | "width"
-            | "height"
-            | "w"
-            | "h"
-            | "dim"
-            | "side"
-            | "extent"
-            | "spacing"
-            | "pitch"
-            | "len"
-            | "length"
-    );
-    (sizeish && ws[..ws.len() - 1].iter().any(tileish)) || (ws.len() == 1 && tileish(last))
-}
