@@ -42,6 +42,7 @@ pub fn index_as_position(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
             }
         }
         out.extend(q.uncentered_siblings());
+        out.extend(q.helper_measures(m, facts));
     }
     out
 }
@@ -797,4 +798,214 @@ impl Q<'_> {
         }
         false
     }
+}
+
+impl Q<'_> {
+    /// A pixel position passed, beside the center `E / 2` of the same
+    /// extents, to a function of the file that measures the one against
+    /// the other (`point - center`) and uses the result in pixel space
+    /// (`point_in_ellipse(vec2(x as f32, y as f32), size * 0.5, radii)`).
+    fn helper_measures(&self, m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
+        let mut out: Vec<Finding> = Vec::new();
+        for val in &self.f.values {
+            let Op::Call(Callee::Local(g), args) = &val.op else {
+                continue;
+            };
+            let Some(callee) = m.functions.get(*g) else {
+                continue;
+            };
+            for (i, &a) in args.iter().enumerate() {
+                let Some(indices) = self.position_indices(a) else {
+                    continue;
+                };
+                for (j, &c) in args.iter().enumerate() {
+                    if i == j || !self.center_of_extents(c, &indices, m) {
+                        continue;
+                    }
+                    let q = Q {
+                        f: callee,
+                        facts: &facts.functions[*g],
+                    };
+                    let Some(measure) = q.measures_param_against(i, j) else {
+                        continue;
+                    };
+                    let at = crate::analysis::strip_use(self.f, a);
+                    let span = self.f.values[at].span;
+                    if out.iter().any(|o| o.primary == span) {
+                        continue;
+                    }
+                    let index = &indices[0];
+                    let name = self.name_of(at, 0).unwrap_or_else(|| self.name(index));
+                    let mut labels: Vec<Evidence> =
+                        indices.iter().flat_map(|i| self.labels(i)).collect();
+                    labels.push(Evidence {
+                        span: self.f.values[crate::analysis::strip_use(self.f, c)].span,
+                        message: "an extent's center, in the edge convention (pixel centers are at i + 0.5)".to_string(),
+                    });
+                    labels.push(Evidence {
+                        span: callee.values[measure].span,
+                        message: format!(
+                            "`{}` measures the position against the center here",
+                            callee.name
+                        ),
+                    });
+                    out.push(Finding {
+                        rule: "index-as-position",
+                        message: format!(
+                            "pixel index `{name}` is used as a position without the half-pixel offset"
+                        ),
+                        primary: span,
+                        primary_label: "this is the pixel's corner, not its center".to_string(),
+                        labels,
+                        notes: vec![
+                            "measured from the center at extent / 2, pixel 0 and pixel extent - 1 are not symmetric: the result is off by half a pixel".to_string(),
+                        ],
+                        fix: Some(FixPlan::AddHalf { target: span }),
+                        fix_is_safe: indices.iter().all(|i| self.is_pixel(i)),
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// The components of a float pixel position (`vec2(x as f32, y as
+    /// f32)`, or one `x as f32`), each an index with its extent.
+    fn position_indices(&self, v: ValueId) -> Option<Vec<Index>> {
+        let v = crate::analysis::strip_use(self.f, v);
+        if !self.f.values[v].ty.is_float() {
+            return None;
+        }
+        let parts: Vec<ValueId> = match self.op(v) {
+            Op::Construct(parts) => parts.clone(),
+            Op::Call(_, parts) if self.effect(v) == Some(Effect::VectorNew) => parts.clone(),
+            _ => vec![v],
+        };
+        parts
+            .iter()
+            .map(|&p| match &self.facts.facts[p] {
+                Fact::Index(i)
+                    if i.float
+                        && i.offset == Offset::Exact(0.0)
+                        && i.extent.is_some()
+                        && self.pixel_or_named(i) =>
+                {
+                    Some(i.clone())
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// `c` is `E / 2` or `E * 0.5` with `E` the vector of the extents
+    /// `indices` run over: built here (`vec2(w as f32, h as f32)`), or
+    /// returned by a method of the file called on `self` that builds it
+    /// from the same fields of `self` (`self.size() * 0.5`).
+    fn center_of_extents(&self, c: ValueId, indices: &[Index], m: &Module) -> bool {
+        let c = crate::analysis::strip_use(self.f, c);
+        let halved = match self.op(c) {
+            Op::Binary(BinOp::Div, e, two) if self.const_value(*two) == Some(2.0) => *e,
+            Op::Binary(BinOp::Mul, a, b) if self.const_value(*b) == Some(0.5) => *a,
+            Op::Binary(BinOp::Mul, a, b) if self.const_value(*a) == Some(0.5) => *b,
+            _ => return false,
+        };
+        let e = crate::analysis::strip_use(self.f, halved);
+        let extent_of = |i: &Index| i.extent;
+        let built = |op: &Op, is_vector: bool| match op {
+            Op::Construct(parts) => Some(parts.clone()),
+            Op::Call(_, parts) if is_vector => Some(parts.clone()),
+            _ => None,
+        };
+        if let Some(parts) = built(self.op(e), self.effect(e) == Some(Effect::VectorNew)) {
+            return parts.len() == indices.len()
+                && parts
+                    .iter()
+                    .zip(indices)
+                    .all(|(p, i)| Some(self.facts.keys[*p]) == extent_of(i));
+        }
+        let Op::Call(Callee::Method(name), recv) = self.op(e) else {
+            return false;
+        };
+        if recv.len() != 1 || !self.is_self(recv[0]) {
+            return false;
+        }
+        let mut methods = m
+            .functions
+            .iter()
+            .filter(|g| &g.name == name && g.params.first().is_some_and(|p| p.name == "self"));
+        let (Some(g), None) = (methods.next(), methods.next()) else {
+            return false;
+        };
+        let mut returned = g.blocks.iter().filter_map(|b| match b.terminator {
+            Terminator::Return(Some(r)) => Some(r),
+            _ => None,
+        });
+        let (Some(r), None) = (returned.next(), returned.next()) else {
+            return false;
+        };
+        let r = crate::analysis::strip_use(g, r);
+        let is_vector = match &g.values[r].op {
+            Op::Call(Callee::Path(p), _) => crate::api::path_effect(p) == Some(Effect::VectorNew),
+            _ => false,
+        };
+        let Some(parts) = built(&g.values[r].op, is_vector) else {
+            return false;
+        };
+        parts.len() == indices.len()
+            && parts.iter().zip(indices).all(|(&p, i)| {
+                let Some(key) = i.extent else {
+                    return false;
+                };
+                let Some(here) = (0..self.f.values.len()).find(|&v| self.facts.keys[v] == key)
+                else {
+                    return false;
+                };
+                match (self_field(self.f, here), self_field(g, p)) {
+                    (Some(a), Some(b)) => a == b,
+                    _ => false,
+                }
+            })
+    }
+
+    /// `v` reads the method's receiver `self`.
+    fn is_self(&self, v: ValueId) -> bool {
+        matches!(self.op(crate::analysis::strip_use(self.f, v)), Op::Param(0))
+            && self.f.params.first().is_some_and(|p| p.name == "self")
+    }
+
+    /// Where this function subtracts parameter `center` from parameter
+    /// `point` (or measures the distance between them) and uses the
+    /// result in pixel space.
+    fn measures_param_against(&self, point: usize, center: usize) -> Option<ValueId> {
+        let param = |v: ValueId, n: usize| matches!(self.op(crate::analysis::strip_use(self.f, v)), Op::Param(k) if *k == n);
+        (0..self.f.values.len()).find(|&v| match self.op(v) {
+            Op::Binary(BinOp::Sub, a, b) => {
+                ((param(*a, point) && param(*b, center)) || (param(*a, center) && param(*b, point)))
+                    && self.reaches_pixel_use(v)
+            }
+            Op::Call(_, args) if self.effect(v) == Some(Effect::Distance) && args.len() == 2 => {
+                (param(args[0], point) && param(args[1], center))
+                    || (param(args[1], point) && param(args[0], center))
+            }
+            _ => false,
+        })
+    }
+}
+
+/// `self.field` (through conversions): the field's name.
+fn self_field(f: &Function, v: ValueId) -> Option<String> {
+    let mut v = v;
+    for _ in 0..6 {
+        match &f.values[v].op {
+            Op::Cast(x) | Op::Use(x) => v = *x,
+            Op::Field(base, name) => {
+                let base = crate::analysis::strip_use(f, *base);
+                return (matches!(f.values[base].op, Op::Param(0))
+                    && f.params.first().is_some_and(|p| p.name == "self"))
+                .then(|| name.clone());
+            }
+            _ => return None,
+        }
+    }
+    None
 }
