@@ -308,10 +308,24 @@ fn call_site_seeds(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<Option<Fact>>
                         let Fact::Index(mut index) = ff.fact_at(f, *a, block_of(f, v)) else {
                             return None;
                         };
-                        // Only an index over another argument survives
-                        // the call, as an index over that parameter.
+                        let unpassed = |k: Key| !arg_keys.contains(&k);
+                        if index.extent.is_some_and(unpassed) {
+                            // The bound the caller tested it against
+                            // stays with the caller.
+                            if let Fact::Index(own) = &ff.facts[*a] {
+                                index = own.clone();
+                            }
+                        }
+                        // An index over another argument survives the
+                        // call as an index over that parameter; a pixel
+                        // index over what the callee cannot see, as a
+                        // pixel index without an extent.
                         let extent = match index.extent {
-                            Some(k) => Some(arg_keys.iter().position(|x| *x == k)?),
+                            Some(k) => match arg_keys.iter().position(|x| *x == k) {
+                                Some(p) => Some(p),
+                                None if index.pixel == Pixelness::Proven => None,
+                                None => return None,
+                            },
                             None => None,
                         };
                         index.evidence.push(Evidence {

@@ -865,9 +865,10 @@ fn merge_functions(model: &mut Model, more: Model) {
 }
 
 /// [`merge_functions`] for the IR: a function of another configuration
-/// is added when it has a value at a span the same-named functions lack;
-/// its calls of the other configuration's functions go to the added copy,
-/// or else to the function of that name already there.
+/// is added when it has a value at a span the same-named functions lack,
+/// or calls a function that is added; its calls of the other
+/// configuration's functions go to the added copy, or else to the function
+/// of that name already there.
 fn merge_flow(flow: &mut flow::Module, more: flow::Module) {
     use std::collections::{HashMap, HashSet};
     let mut seen: HashMap<String, Vec<HashSet<flow::Span>>> = HashMap::new();
@@ -885,14 +886,45 @@ fn merge_flow(flow: &mut flow::Module, more: flow::Module) {
         .collect();
     let names: Vec<String> = more.functions.iter().map(|f| f.name.clone()).collect();
     let base = flow.functions.len();
+    let mut known: Vec<bool> = more
+        .functions
+        .iter()
+        .map(|f| {
+            seen.get(&f.name).is_some_and(|sets| {
+                sets.iter()
+                    .any(|s| f.values.iter().all(|v| s.contains(&v.span)))
+            })
+        })
+        .collect();
+    // A caller of an added function is added too: what it passes is what
+    // the added copy's parameters get.
+    let calls: Vec<Vec<usize>> = more
+        .functions
+        .iter()
+        .map(|f| {
+            f.values
+                .iter()
+                .filter_map(|v| match v.op {
+                    flow::Op::Call(flow::Callee::Local(id), _) => Some(id),
+                    _ => None,
+                })
+                .collect()
+        })
+        .collect();
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for i in 0..known.len() {
+            if known[i] && calls[i].iter().any(|&c| known.get(c) == Some(&false)) {
+                known[i] = false;
+                changed = true;
+            }
+        }
+    }
     let mut ids = HashMap::new();
     let mut added = Vec::new();
     for (i, f) in more.functions.into_iter().enumerate() {
-        let known = seen.get(&f.name).is_some_and(|sets| {
-            sets.iter()
-                .any(|s| f.values.iter().all(|v| s.contains(&v.span)))
-        });
-        if !known {
+        if !known[i] {
             ids.insert(i, base + added.len());
             added.push(f);
         }
