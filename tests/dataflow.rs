@@ -1116,3 +1116,37 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {{
     assert_eq!(run("f32(h >> 8u) / 4294967296.0"), Vec::<String>::new());
     assert_eq!(run("f32(h) / 1000.0"), Vec::<String>::new());
 }
+
+#[test]
+fn associated_functions_resolve_by_their_impl_type() {
+    // `B::norm` is not `A::norm`, whichever comes last in the file.
+    let text = "struct A;
+struct B;
+impl A {
+    fn norm(i: u32, n: u32) -> f32 {
+        i as f32 / n as f32
+    }
+    fn row(img: &mut image::GrayImage) {
+        let width = img.width();
+        for x in 0..width {
+            let u = Self::norm(x, width);
+            img.put_pixel(x, 0, image::Luma([(u * 255.0) as u8]));
+        }
+    }
+}
+impl B {
+    fn norm(_i: u32, _n: u32) -> f32 {
+        0.5
+    }
+}
+pub fn f(img: &mut image::GrayImage) {
+    let width = img.width();
+    for x in 0..width {
+        let u = B::norm(x, width);
+        img.put_pixel(x, 0, image::Luma([(u * 255.0) as u8]));
+    }
+}";
+    check(text, &["5:missing-half-offset"]);
+    let called_from_b_only = text.replace("Self::norm(x, width)", "B::norm(x, width)");
+    check(&called_from_b_only, &[]);
+}

@@ -27,7 +27,8 @@ pub fn lower_file(file: &syn::File, offset: usize) -> Module {
 }
 
 /// What a function sees of the rest of its file: the paths `use` items
-/// name, and the file's functions by name (the last of a name wins).
+/// name, and the file's functions by name (the last of a name wins; a
+/// function of an inherent `impl T` is named `T::f`).
 #[derive(Default)]
 pub struct FileScope {
     uses: HashMap<String, String>,
@@ -82,22 +83,36 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
 
 /// The names of the functions [`lower_into`] lowers, in its order.
 pub fn fn_names(file: &syn::File) -> Vec<String> {
-    let mut names = Collector { items: Vec::new() };
+    let mut names = Collector::default();
     names.visit_file(file);
-    names.items.into_iter().map(|(n, _, _)| n).collect()
+    names
+        .items
+        .into_iter()
+        .map(|item| match item.owner {
+            Some(t) => format!("{t}::{}", item.name),
+            None => item.name,
+        })
+        .collect()
 }
 
 /// Lowers the functions of `file` (a whole file, or the items of a part of
 /// one, starting `offset` bytes into the source) into `module`, resolving
 /// names in `scope`.
 pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &mut Module) {
-    let mut names = Collector { items: Vec::new() };
+    let mut names = Collector::default();
     names.visit_file(file);
-    for (name, sig, body) in &names.items {
+    for Item {
+        name,
+        owner,
+        sig,
+        body,
+    } in &names.items
+    {
         let mut l = Lowerer {
             b: Builder::new(name.clone(), span_of(sig, offset), None),
             offset,
             scope,
+            owner: owner.clone(),
             scopes: vec![HashMap::new()],
             loops: Vec::new(),
             aggregates: HashMap::new(),
@@ -142,24 +157,59 @@ pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &m
     }
 }
 
-type Item<'a> = (String, &'a syn::Signature, &'a syn::Block);
+struct Item<'a> {
+    name: String,
+    /// The type of the inherent `impl` the function is in.
+    owner: Option<String>,
+    sig: &'a syn::Signature,
+    body: &'a syn::Block,
+}
 
+#[derive(Default)]
 struct Collector<'f> {
     items: Vec<Item<'f>>,
+    /// The self type of the inherent `impl` being visited.
+    owner: Option<String>,
+}
+
+impl<'f> Collector<'f> {
+    fn push(&mut self, sig: &'f syn::Signature, body: &'f syn::Block, owner: Option<String>) {
+        self.items.push(Item {
+            name: sig.ident.to_string(),
+            owner,
+            sig,
+            body,
+        });
+    }
 }
 
 impl<'f> Visit<'f> for Collector<'f> {
     fn visit_item_fn(&mut self, f: &'f syn::ItemFn) {
-        self.items.push((f.sig.ident.to_string(), &f.sig, &f.block));
+        self.push(&f.sig, &f.block, None);
+        let owner = self.owner.take();
         syn::visit::visit_item_fn(self, f);
+        self.owner = owner;
+    }
+    fn visit_item_impl(&mut self, i: &'f syn::ItemImpl) {
+        let owner = match (&i.trait_, &*i.self_ty) {
+            (None, syn::Type::Path(p)) if p.qself.is_none() => {
+                p.path.segments.last().map(|s| s.ident.to_string())
+            }
+            _ => None,
+        };
+        let outer = std::mem::replace(&mut self.owner, owner);
+        syn::visit::visit_item_impl(self, i);
+        self.owner = outer;
     }
     fn visit_impl_item_fn(&mut self, f: &'f syn::ImplItemFn) {
-        self.items.push((f.sig.ident.to_string(), &f.sig, &f.block));
+        self.push(&f.sig, &f.block, self.owner.clone());
+        let owner = self.owner.take();
         syn::visit::visit_impl_item_fn(self, f);
+        self.owner = owner;
     }
     fn visit_trait_item_fn(&mut self, f: &'f syn::TraitItemFn) {
         if let Some(b) = &f.default {
-            self.items.push((f.sig.ident.to_string(), &f.sig, b));
+            self.push(&f.sig, b, None);
         }
         syn::visit::visit_trait_item_fn(self, f);
     }
@@ -263,6 +313,9 @@ struct Lowerer<'a> {
     b: Builder,
     offset: usize,
     scope: &'a FileScope,
+    /// The type of the inherent `impl` the function is in (what `Self`
+    /// names).
+    owner: Option<String>,
     scopes: Vec<HashMap<String, Var>>,
     loops: Vec<Loop>,
     /// Tuples and struct literals built here, by field name, so reading a
@@ -983,6 +1036,20 @@ impl Lowerer<'_> {
         }
     }
 
+    /// `T::f(…)` or `Self::f(…)` of a function of the file's inherent
+    /// `impl T`.
+    fn associated_fn(&self, path: &syn::Path) -> Option<usize> {
+        let [ty, f] = [path.segments.first()?, path.segments.last()?];
+        if path.segments.len() != 2 || path.leading_colon.is_some() {
+            return None;
+        }
+        let ty = match ty.ident.to_string() {
+            s if s == "Self" => self.owner.clone()?,
+            s => s,
+        };
+        self.scope.local_fn(&format!("{ty}::{}", f.ident))
+    }
+
     fn call(&mut self, c: &syn::ExprCall) -> ValueId {
         let callee = match &*c.func {
             syn::Expr::Path(p) if p.qself.is_none() => {
@@ -991,6 +1058,8 @@ impl Lowerer<'_> {
                 if single && self.lookup(&name).is_some() {
                     None
                 } else if let Some(id) = single.then(|| self.scope.local_fn(&name)).flatten() {
+                    Some(Callee::Local(id))
+                } else if let Some(id) = self.associated_fn(&p.path) {
                     Some(Callee::Local(id))
                 } else {
                     Some(Callee::Path(self.resolve_path(&p.path)))
