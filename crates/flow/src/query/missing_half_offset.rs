@@ -13,6 +13,7 @@ use crate::names;
 const NOTE_SCALE: &str = "for an extent of 1000: pixel 0 maps to 0.000 and pixel 999 to 0.999; pixel centers should map to 0.0005..0.9995";
 const NOTE_RESAMPLE: &str =
     "half-pixel resampling maps output centers to input centers: `(x + 0.5) * in / out - 0.5`";
+const NOTE_CELLS: &str = "interpolating between cells puts cell `c`'s center at its first pixel, `c * size`; pixel centers map to cell centers as `(x + 0.5) / size - 0.5`";
 const NOTE_CENTERED: &str = "measured from the image's center, pixel 0 and the last pixel are not symmetric: the image is shifted by half a pixel";
 
 /// How a candidate's divisor is known to be its index's extent.
@@ -55,6 +56,10 @@ pub fn missing_half_offset(
         let fields = q.field_keys();
         for block in &f.blocks {
             for &v in &block.values {
+                if let Some(finding) = q.cell_position(v, m, facts) {
+                    out.push(finding);
+                    continue;
+                }
                 let Some(c) = q.normalized(v, &fields).or_else(|| q.centered(v, &fields)) else {
                     continue;
                 };
@@ -676,6 +681,156 @@ impl Q<'_> {
 }
 
 impl Q<'_> {
+    /// `x as f32 / cell`: a pixel index over its image divided by a size
+    /// that is not its extent, and the quotient split into a whole cell and
+    /// a fraction (here or in the file's function it is passed to): a
+    /// position in a grid of cells, interpolated, in the edge convention.
+    fn cell_position(&self, v: ValueId, m: &Module, facts: &ModuleFacts) -> Option<Finding> {
+        let f = self.f;
+        let Op::Binary(BinOp::Div, n, d) = *self.op(v) else {
+            return None;
+        };
+        if !f.values[v].ty.is_float() || f.values[v].ty.width > 1 {
+            return None;
+        }
+        let Fact::Index(index) = &self.facts.facts[n] else {
+            return None;
+        };
+        let extent = index.extent?;
+        let divisor = self.through_casts(d);
+        if !index.float
+            || index.offset != Offset::Exact(0.0)
+            || index.pixel != Pixelness::Proven
+            || self.facts.keys[divisor] == extent
+            || self.facts.keys[d] == extent
+            || self.const_splat(d).is_some_and(|c| c <= 1.0)
+            || matches!(self.facts.facts[d], Fact::PerExtent { .. })
+        {
+            return None;
+        }
+        let split = self.split_into_cell(v).or_else(|| {
+            self.passed_to(v).into_iter().find_map(|(callee, param)| {
+                let g = &m.functions[callee];
+                let q = Q {
+                    f: g,
+                    facts: &facts.functions[callee],
+                };
+                let p = (0..g.values.len()).find(|&p| g.values[p].op == Op::Param(param))?;
+                q.split_into_cell(p)
+            })
+        })?;
+        let mut labels = self.labels(index);
+        labels.push(Evidence {
+            span: f.values[d].span,
+            message: "divided by a cell size, not its extent, here".to_string(),
+        });
+        labels.push(Evidence {
+            span: split,
+            message: "split into a cell and a weight here".to_string(),
+        });
+        Some(Finding {
+            rule: "missing-half-offset",
+            message: format!(
+                "pixel index `{}` is mapped to a grid of cells without the half-pixel offset",
+                self.name(index)
+            ),
+            primary: f.values[n].span,
+            primary_label: "this index is a pixel's left edge, not its center".to_string(),
+            labels,
+            notes: vec![NOTE_CELLS.to_string()],
+            // `(x + 0.5) / size - 0.5` is negative for the first half cell,
+            // which a truncation to a cell does not floor.
+            fix: None,
+            fix_is_safe: false,
+        })
+    }
+
+    /// The `(function, parameter)` of each call of the file's functions
+    /// that passes `v` (or a read of it).
+    fn passed_to(&self, v: ValueId) -> Vec<(FunctionId, usize)> {
+        let mut out = Vec::new();
+        for a in self.reads_of(v) {
+            for &u in &self.facts.users[a] {
+                if let Op::Call(Callee::Local(callee), args) = self.op(u) {
+                    out.extend(
+                        args.iter()
+                            .enumerate()
+                            .filter(|(_, x)| **x == a)
+                            .map(|(i, _)| (*callee, i)),
+                    );
+                }
+            }
+        }
+        out
+    }
+
+    /// `v` and the reads of it.
+    fn reads_of(&self, v: ValueId) -> Vec<ValueId> {
+        let mut out = vec![v];
+        let mut i = 0;
+        while i < out.len() && out.len() < 64 {
+            let x = out[i];
+            out.extend(
+                self.facts.users[x]
+                    .iter()
+                    .filter(|&&u| matches!(self.op(u), Op::Use(_))),
+            );
+            i += 1;
+        }
+        out
+    }
+
+    /// `v` is both cut to an integer (`v as usize`, `v.floor() as i32`)
+    /// and reduced to its fraction (`v - v.floor()`, `v.fract()`): where
+    /// the fraction is taken.
+    fn split_into_cell(&self, v: ValueId) -> Option<Span> {
+        let reads = self.reads_of(v);
+        let is_v = |x: ValueId| reads.contains(&x);
+        let to_int = |x: ValueId| {
+            self.facts.users[x]
+                .iter()
+                .any(|&u| matches!(self.op(u), Op::Cast(_)) && self.f.values[u].ty.is_int())
+        };
+        let whole = |x: ValueId| {
+            let x = strip_use(self.f, x);
+            match self.op(x) {
+                Op::Call(_, args) => {
+                    matches!(self.effect(x), Some(Effect::Floor | Effect::Trunc))
+                        && args.first().is_some_and(|a| is_v(*a))
+                }
+                Op::Cast(i) => {
+                    self.f.values[x].ty.is_float()
+                        && self.f.values[*i].ty.is_int()
+                        && matches!(self.op(strip_use(self.f, *i)), Op::Cast(y) if is_v(*y))
+                }
+                _ => false,
+            }
+        };
+        let mut cut = false;
+        let mut fraction = None;
+        for &r in &reads {
+            for &u in &self.facts.users[r] {
+                match self.op(u) {
+                    Op::Cast(_) if self.f.values[u].ty.is_int() => cut = true,
+                    Op::Call(_, args) if args.first() == Some(&r) => match self.effect(u) {
+                        Some(Effect::Floor | Effect::Trunc) => {
+                            cut |= self.reads_of(u).into_iter().any(to_int)
+                        }
+                        Some(Effect::FractFloor | Effect::FractTrunc) => {
+                            fraction.get_or_insert(self.f.values[u].span);
+                        }
+                        _ => {}
+                    },
+                    Op::Binary(BinOp::Sub, a, b) if *a == r && whole(*b) => {
+                        fraction.get_or_insert(self.f.values[u].span);
+                    }
+                    _ => {}
+                }
+            }
+        }
+        fraction.filter(|_| cut)
+    }
+
     /// Every use of `v` is the coordinate of a `textureGather*`: a corner
     /// on purpose, where the gather's 2×2 footprint is centred.
     fn only_gathered(&self, v: ValueId, depth: usize) -> bool {
