@@ -15,8 +15,8 @@ pub fn world_to_tile(world_x: f32, world_y: f32) -> (i32, i32) {
 
 pub fn tile_under_player(transform: &Transform) -> IVec2 {
     IVec2::new(
-        (transform.translation.x / TILE_SIZE).floor() as i32, //~ truncating-coordinate-cast
-        (transform.translation.y / TILE_SIZE).floor() as i32, //~ truncating-coordinate-cast
+        (transform.translation.x / TILE_SIZE) as i32, //~ truncating-coordinate-cast
+        (transform.translation.y / TILE_SIZE) as i32, //~ truncating-coordinate-cast
     )
 }
 
@@ -35,11 +35,6 @@ impl Grid {
         let row = ((cursor_world.y - self.origin.y) / self.cell_size).floor() as i32; //~ truncating-coordinate-cast
         (col, row)
     }
-}
-
-pub fn screen_to_grid(mouse_x: f64, camera_x: f64, cell_width: f64) -> i64 {
-    let rel = mouse_x - camera_x;
-    (rel / cell_width).floor() as i64 //~ truncating-coordinate-cast
 }
 
 pub fn voxel_index(p: [f32; 3], voxel_size: f32) -> [isize; 3] {

@@ -37,11 +37,6 @@ impl Grid {
     }
 }
 
-pub fn screen_to_grid(mouse_x: f64, camera_x: f64, cell_width: f64) -> i64 {
-    let rel = mouse_x - camera_x;
-    (rel / cell_width) as i64 //~ truncating-coordinate-cast
-}
-
 pub fn voxel_index(p: [f32; 3], voxel_size: f32) -> [isize; 3] {
     let inv = 1.0 / voxel_size;
     let world_pos = p;

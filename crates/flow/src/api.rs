@@ -293,7 +293,6 @@ const HUE_FIELDS: &[(&str, &str)] = &[
     ("Hsva", "h"),
     ("HsvaGamma", "h"),
     ("Hsv", "hue"),
-    ("Hsva", "hue"),
     ("Hsl", "hue"),
     ("Hsla", "hue"),
     ("Hwb", "hue"),

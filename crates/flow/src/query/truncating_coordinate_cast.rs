@@ -84,7 +84,7 @@ impl Q<'_> {
             Some(_) if f.values[operand].ty.is_float() => self.wrapped_use(v, None, 0),
             _ => None,
         };
-        if let Some(found) = self.offset_tested(v, &plan, how) {
+        if let Some(found) = self.offset_tested(v, operand, &plan, how) {
             return Some(found);
         }
         // No evidence, but a texture read or a wrap of a value named like a
@@ -196,10 +196,15 @@ impl Q<'_> {
             Op::Binary(_, n, _) => *n,
             _ => value,
         };
-        if weak
-            && !(self.named_like(value, names::is_world_position_name)
-                && self.named_like(size, names::is_cell_size_name))
-        {
+        let named = self.named_like(value, names::is_world_position_name)
+            && self.named_like(size, names::is_cell_size_name);
+        if weak && !named {
+            return None;
+        }
+        // A difference over a divisor is also a count (`(end - start) /
+        // step`, `(now - last) / dt`): the quotient must be used as a cell
+        // coordinate, or both names say position and cell size.
+        if !named && !self.cell_use(v, 0) {
             return None;
         }
         let negative = negative.unwrap_or_else(|| Evidence {
@@ -222,6 +227,7 @@ impl Q<'_> {
             ],
             notes: vec![NOTE.to_string()],
             fix: match plan {
+                _ if !f.values[value].ty.is_float() => None,
                 FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
                     if !f.values[v].span.contains(s) =>
                 {
@@ -237,16 +243,33 @@ impl Q<'_> {
     /// the code shifts the truncated value and tests the sum against zero,
     /// so it expects the value below zero, where truncation moves it one
     /// bin up (bin 0 gets twice its share).
-    fn offset_tested(&self, v: ValueId, plan: &FixPlan, how: &str) -> Option<Finding> {
+    fn offset_tested(
+        &self,
+        v: ValueId,
+        operand: ValueId,
+        plan: &FixPlan,
+        how: &str,
+    ) -> Option<Finding> {
         let f = self.f;
         if !f.values[v].ty.is_int() || f.values[v].ty.width > 1 {
             return None;
         }
         let zero_tested = self.zero_tested();
+        // The zero test must be about the truncated value: when the other
+        // term can go below zero itself (`pos.x as i32 + dx` for `dx` in
+        // `-r..=r`, a brush offset), it says nothing of this one.
+        let block = f.values[v].block;
         let sum = self.facts.users[v].iter().copied().find(|&u| {
             matches!(self.op(u), Op::Binary(BinOp::Add, a, b)
-                if (*a == v || *b == v) && self.constant(if *a == v { *b } else { *a }).is_none())
-                && zero_tested.contains(&self.facts.keys[u])
+            if (*a == v || *b == v) && {
+                let other = if *a == v { *b } else { *a };
+                self.constant(other).is_none()
+                    && self
+                        .facts
+                        .interval_at(other, block)
+                        .negative()
+                        .is_none_or(crate::interval::from_parameter)
+            }) && zero_tested.contains(&self.facts.keys[u])
         })?;
         let used = self.coordinate_use(sum, 0)?;
         let test = f.values.iter().position(|x| {
@@ -272,7 +295,9 @@ impl Q<'_> {
                 },
             ],
             notes: vec![NOTE.to_string()],
+            // `floor` is a float method: on an integer it does not compile.
             fix: match plan {
+                _ if !f.values[operand].ty.is_float() => None,
                 FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
                     if !f.values[v].span.contains(*s) =>
                 {
@@ -281,6 +306,34 @@ impl Q<'_> {
                 plan => Some(plan.clone()),
             },
             fix_is_safe: true,
+        })
+    }
+
+    /// The integer is used as a cell of a grid: a subscript or texel, a
+    /// wrap or parity (`% n`, `& 1`), or one of the components of a cell
+    /// returned as a pair or vector (`(col, row)`).
+    fn cell_use(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        if depth == 0 && self.coordinate_use(v, 0).is_some() {
+            return true;
+        }
+        let returned = |c: ValueId| {
+            self.f.blocks.iter().any(|b| {
+                matches!(b.terminator, Terminator::Return(Some(r)) if strip_use(self.f, r) == c)
+            })
+        };
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Binary(BinOp::Rem | BinOp::BitAnd, l, _) => *l == v,
+            Op::Construct(parts) if parts.len() >= 2 && returned(u) => true,
+            Op::Use(_)
+            | Op::Cast(_)
+            | Op::Construct(_)
+            | Op::Binary(BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div, ..) => {
+                self.cell_use(u, depth + 1)
+            }
+            _ => false,
         })
     }
 
