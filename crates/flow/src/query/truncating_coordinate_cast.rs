@@ -7,6 +7,7 @@ use crate::api::Effect;
 use crate::facts::{Evidence, Fact, Key};
 use crate::ir::*;
 use crate::names;
+use std::collections::HashSet;
 
 const NOTE: &str = "cell `i` covers `[i, i + 1)`: -0.25 lies in cell -1 but truncates to cell 0, so cell 0 covers twice its share of space; `floor` keeps every cell the same size";
 
@@ -18,6 +19,8 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
     let mut out = Vec::new();
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
+        // Built once per function, on the first cast that needs it.
+        let zero_tested = std::cell::OnceCell::new();
         // The casts no other form reports, by the key of what they truncate.
         let mut unreported: Vec<(Key, ValueId, ValueId)> = Vec::new();
         for block in &f.blocks {
@@ -38,7 +41,7 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
                 if !signed || !(from.is_float() || from.scalar == Scalar::Unknown) {
                     continue;
                 }
-                match q.truncation(v, operand) {
+                match q.truncation(v, operand, &zero_tested) {
                     Some(finding) => out.push(finding),
                     None => {
                         let value = q.through_trunc(operand);
@@ -53,7 +56,12 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
 }
 
 impl Q<'_> {
-    fn truncation(&self, v: ValueId, operand: ValueId) -> Option<Finding> {
+    fn truncation(
+        &self,
+        v: ValueId,
+        operand: ValueId,
+        zero_tested: &std::cell::OnceCell<HashSet<Key>>,
+    ) -> Option<Finding> {
         let f = self.f;
         let inner = strip_use(f, operand);
         let (value, plan, how) = match (self.effect(inner), self.op(inner)) {
@@ -84,7 +92,7 @@ impl Q<'_> {
             Some(_) if f.values[operand].ty.is_float() => self.wrapped_use(v, None, 0),
             _ => None,
         };
-        if let Some(found) = self.offset_tested(v, operand, &plan, how) {
+        if let Some(found) = self.offset_tested(v, operand, zero_tested, &plan, how) {
             return Some(found);
         }
         // No evidence, but a texture read or a wrap of a value named like a
@@ -247,6 +255,7 @@ impl Q<'_> {
         &self,
         v: ValueId,
         operand: ValueId,
+        zero_tested: &std::cell::OnceCell<HashSet<Key>>,
         plan: &FixPlan,
         how: &str,
     ) -> Option<Finding> {
@@ -254,7 +263,7 @@ impl Q<'_> {
         if !f.values[v].ty.is_int() || f.values[v].ty.width > 1 {
             return None;
         }
-        let zero_tested = self.zero_tested();
+        let zero_tested = zero_tested.get_or_init(|| self.zero_tested());
         // The zero test must be about the truncated value: when the other
         // term can go below zero itself (`pos.x as i32 + dx` for `dx` in
         // `-r..=r`, a brush offset), it says nothing of this one.
@@ -413,17 +422,39 @@ impl Q<'_> {
     fn splits(&self, casts: &[(Key, ValueId, ValueId)]) -> Vec<Finding> {
         let f = self.f;
         let mut out = Vec::new();
-        let mut done: Vec<Key> = Vec::new();
-        for &(key, first, _) in casts {
-            if done.contains(&key) {
+        // One pass over the function for every key: the cost stays linear.
+        let mut groups: Vec<(Key, Vec<(ValueId, ValueId)>)> = Vec::new();
+        for &(key, cast, operand) in casts {
+            match groups.iter_mut().find(|g| g.0 == key) {
+                Some(g) => g.1.push((cast, operand)),
+                None => groups.push((key, vec![(cast, operand)])),
+            }
+        }
+        let mut fracts_of: std::collections::HashMap<Key, Vec<(ValueId, ValueId)>> =
+            Default::default();
+        for u in 0..f.values.len() {
+            if self.effect(u) != Some(Effect::FractTrunc) {
                 continue;
             }
-            done.push(key);
-            let group: Vec<(ValueId, ValueId)> = casts
-                .iter()
-                .filter(|c| c.0 == key)
-                .map(|c| (c.1, c.2))
-                .collect();
+            if let Op::Call(_, args) = self.op(u) {
+                if args.len() == 1 {
+                    fracts_of
+                        .entry(self.facts.keys[args[0]])
+                        .or_default()
+                        .push((u, args[0]));
+                }
+            }
+        }
+        if fracts_of.is_empty() {
+            return out;
+        }
+        let sign_tests = self.sign_tests();
+        for (key, group) in &groups {
+            let (key, group) = (*key, group.as_slice());
+            let first = group[0].0;
+            let Some(fracts) = fracts_of.get(&key) else {
+                continue;
+            };
             // A sign test before the pixel is used handles the negative
             // side (`if pos.is_sign_negative() { (trunc - 1, fract + 1.0) }`).
             let first_use = group
@@ -431,19 +462,10 @@ impl Q<'_> {
                 .flat_map(|&(c, _)| self.facts.users[c].iter().copied())
                 .min()
                 .unwrap_or(ValueId::MAX);
-            if self.sign_tests(key).into_iter().any(|t| t < first_use) {
-                continue;
-            }
-            let fracts: Vec<(ValueId, ValueId)> = (0..f.values.len())
-                .filter(|&u| self.effect(u) == Some(Effect::FractTrunc))
-                .filter_map(|u| match self.op(u) {
-                    Op::Call(_, args) if args.len() == 1 && self.facts.keys[args[0]] == key => {
-                        Some((u, args[0]))
-                    }
-                    _ => None,
-                })
-                .collect();
-            if fracts.is_empty() {
+            if sign_tests
+                .get(&key)
+                .is_some_and(|ts| ts.iter().any(|&t| t < first_use))
+            {
                 continue;
             }
             let value = self.through_trunc(group[0].1);
@@ -526,21 +548,27 @@ impl Q<'_> {
     }
 
     /// The comparisons of `key` with zero and its sign tests, in order.
-    fn sign_tests(&self, key: Key) -> Vec<ValueId> {
+    fn sign_tests(&self) -> std::collections::HashMap<Key, Vec<ValueId>> {
         let keys = &self.facts.keys;
-        (0..self.f.values.len())
-            .filter(|&t| match self.op(t) {
+        let mut out: std::collections::HashMap<Key, Vec<ValueId>> = Default::default();
+        for t in 0..self.f.values.len() {
+            match self.op(t) {
                 Op::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, l, r) => {
-                    (keys[*l] == key && self.constant(*r) == Some(0.0))
-                        || (keys[*r] == key && self.constant(*l) == Some(0.0))
+                    for (x, zero) in [(*l, *r), (*r, *l)] {
+                        if self.constant(zero) == Some(0.0) {
+                            out.entry(keys[x]).or_default().push(t);
+                        }
+                    }
                 }
-                Op::Call(_, args) => {
-                    matches!(self.effect(t), Some(Effect::SignTest { .. }))
-                        && args.first().is_some_and(|a| keys[*a] == key)
+                Op::Call(_, args) if matches!(self.effect(t), Some(Effect::SignTest { .. })) => {
+                    if let Some(a) = args.first() {
+                        out.entry(keys[*a]).or_default().push(t);
+                    }
                 }
-                _ => false,
-            })
-            .collect()
+                _ => {}
+            }
+        }
+        out
     }
 
     /// `plot(x, fy as i32 + 1, …)`: the cast is an argument next to a pixel
