@@ -137,18 +137,27 @@ impl Q<'_> {
             primary_label: how.to_string(),
             labels,
             notes: vec![NOTE.to_string()],
-            // A WGSL `let` operand's span is its definition: edit only
-            // what the finding points at.
-            fix: match plan {
-                FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
-                    if !f.values[v].span.contains(s) =>
-                {
-                    None
-                }
-                plan => Some(plan),
-            },
+            fix: self.floor_fix(v, operand, plan),
             fix_is_safe: !named_world,
         })
+    }
+
+    /// The fix of a truncating `cast` of `operand`, if it can be spelled:
+    /// `floor` is a float method (on an integer it does not compile), and a
+    /// WGSL `let` operand's span is its definition, so only a span inside
+    /// the cast is edited.
+    fn floor_fix(&self, cast: ValueId, operand: ValueId, plan: FixPlan) -> Option<FixPlan> {
+        if !self.f.values[operand].ty.is_float() {
+            return None;
+        }
+        match plan {
+            FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
+                if !self.f.values[cast].span.contains(s) =>
+            {
+                None
+            }
+            plan => Some(plan),
+        }
     }
 
     /// The value, its numerator, or what it is a field or element of, is
@@ -234,15 +243,7 @@ impl Q<'_> {
                 },
             ],
             notes: vec![NOTE.to_string()],
-            fix: match plan {
-                _ if !f.values[value].ty.is_float() => None,
-                FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
-                    if !f.values[v].span.contains(s) =>
-                {
-                    None
-                }
-                plan => Some(plan),
-            },
+            fix: self.floor_fix(v, value, plan),
             fix_is_safe: !weak,
         })
     }
@@ -304,16 +305,7 @@ impl Q<'_> {
                 },
             ],
             notes: vec![NOTE.to_string()],
-            // `floor` is a float method: on an integer it does not compile.
-            fix: match plan {
-                _ if !f.values[operand].ty.is_float() => None,
-                FixPlan::Floor { operand: s } | FixPlan::TruncToFloor { call: s, .. }
-                    if !f.values[v].span.contains(*s) =>
-                {
-                    None
-                }
-                plan => Some(plan.clone()),
-            },
+            fix: self.floor_fix(v, operand, plan.clone()),
             fix_is_safe: true,
         })
     }
