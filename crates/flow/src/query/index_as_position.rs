@@ -552,7 +552,11 @@ impl Q<'_> {
                 }
                 let member = match self.op(u) {
                     Op::Use(_) | Op::Field(..) => true,
-                    Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
+                    // A shift `m + k`, `k + m` or `m - k`; `k - m` is a
+                    // reflection, where a half would be subtracted.
+                    Op::Binary(op @ (BinOp::Add | BinOp::Sub), a, b)
+                        if *op == BinOp::Add || *a == m =>
+                    {
                         let other = if *a == m { *b } else { *a };
                         self.f.values[u].ty.is_float()
                             && (self.integer_valued(other, 0)
