@@ -239,7 +239,7 @@ impl Q<'_> {
                 else {
                     continue;
                 };
-                let reciprocal = matches!(self.op(strip_use(f, y)), Op::Binary(BinOp::Div, k, _) if self.const_splat(*k) == Some(1.0));
+                let reciprocal = matches!(self.op(strip_use(f, y)), Op::Binary(BinOp::Div, k, _) if self.constant(*k) == Some(1.0));
                 if i.extent.is_some() || !i.float || !reciprocal {
                     continue;
                 }
@@ -320,12 +320,12 @@ impl Q<'_> {
         };
         let idx = match (self.op(strip_use(f, a)), &self.facts.facts[b]) {
             (Op::Binary(BinOp::Mul, k, x), _)
-                if self.facts.keys[b] == extent && self.const_splat(*k) == Some(2.0) =>
+                if self.facts.keys[b] == extent && self.constant(*k) == Some(2.0) =>
             {
                 *x
             }
             (Op::Binary(BinOp::Mul, x, k), _)
-                if self.facts.keys[b] == extent && self.const_splat(*k) == Some(2.0) =>
+                if self.facts.keys[b] == extent && self.constant(*k) == Some(2.0) =>
             {
                 *x
             }
@@ -483,16 +483,14 @@ impl Q<'_> {
         let f = self.f;
         let mut scale = match *self.op(v) {
             Op::Binary(BinOp::Div, n, _) => match self.op(strip_use(f, n)) {
-                Op::Binary(BinOp::Mul, a, b) => {
-                    self.const_splat(*a).or_else(|| self.const_splat(*b))?
-                }
+                Op::Binary(BinOp::Mul, a, b) => self.constant(*a).or_else(|| self.constant(*b))?,
                 _ => 1.0,
             },
             Op::Binary(BinOp::Mul, a, b) => {
                 [a, b]
                     .into_iter()
                     .find_map(|x| match self.op(strip_use(f, x)) {
-                        Op::Binary(BinOp::Div, k, _) => self.const_splat(*k),
+                        Op::Binary(BinOp::Div, k, _) => self.constant(*k),
                         _ => None,
                     })?
             }
@@ -510,7 +508,7 @@ impl Q<'_> {
             // A read of a local is another quantity (`(u * 255.0) as u8`).
             match *self.op(*u) {
                 Op::Binary(op, a, b) => {
-                    let Some(k) = self.const_splat(other(a, b)) else {
+                    let Some(k) = self.constant(other(a, b)) else {
                         break;
                     };
                     match op {
@@ -573,21 +571,6 @@ impl Q<'_> {
             }
         }
         v
-    }
-
-    fn const_splat(&self, v: ValueId) -> Option<f64> {
-        match self.op(v) {
-            Op::Const(c) => Some(*c),
-            Op::Use(x) | Op::Cast(x) => self.const_splat(*x),
-            Op::Construct(parts) if !parts.is_empty() => {
-                let c = self.const_splat(parts[0])?;
-                parts[1..]
-                    .iter()
-                    .all(|p| self.const_splat(*p) == Some(c))
-                    .then_some(c)
-            }
-            _ => None,
-        }
     }
 
     /// Some name `v` goes by, through reads, conversions and fields
@@ -703,7 +686,7 @@ impl Q<'_> {
             || index.pixel != Pixelness::Proven
             || self.facts.keys[divisor] == extent
             || self.facts.keys[d] == extent
-            || self.const_splat(d).is_some_and(|c| c <= 1.0)
+            || self.constant(d).is_some_and(|c| c <= 1.0)
             || matches!(self.facts.facts[d], Fact::PerExtent { .. })
         {
             return None;

@@ -146,13 +146,6 @@ impl Q<'_> {
     }
 
     /// `CHUNK_SIZE`: the name of a constant declared outside the function.
-    fn global_name(&self, v: ValueId) -> Option<String> {
-        match self.op(strip_use(self.f, v)) {
-            Op::Global(g) => Some(g.rsplit("::").next().unwrap_or(g).to_string()),
-            _ => None,
-        }
-    }
-
     /// `x.fract()` of a value that can be negative, used as a coordinate:
     /// Rust's `fract` is `x - x.trunc()`, in `(-1, 0]` for a negative `x`.
     fn fract_wrap(&self, v: ValueId, x: ValueId) -> Option<Finding> {

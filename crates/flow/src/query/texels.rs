@@ -313,6 +313,15 @@ impl Q<'_> {
         }
     }
 
+    /// The last segment of the global `v` reads (`TILE_SIZE` of
+    /// `crate::TILE_SIZE`).
+    pub(crate) fn global_name(&self, v: ValueId) -> Option<String> {
+        match self.op(strip_use(self.f, v)) {
+            Op::Global(g) => Some(g.rsplit("::").next().unwrap_or(g).to_string()),
+            _ => None,
+        }
+    }
+
     /// The value of a constant (through reads, conversions and splats).
     pub(crate) fn constant(&self, v: ValueId) -> Option<f64> {
         match self.op(v) {

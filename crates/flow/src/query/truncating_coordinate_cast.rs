@@ -168,10 +168,7 @@ impl Q<'_> {
             _ => v,
         };
         for _ in 0..8 {
-            let name = self.name_of(v, 0).or_else(|| match self.op(v) {
-                Op::Global(g) => Some(g.rsplit("::").next().unwrap_or(g).to_string()),
-                _ => None,
-            });
+            let name = self.name_of(v, 0).or_else(|| self.global_name(v));
             if name.is_some_and(|n| test(&n)) {
                 return true;
             }
