@@ -360,15 +360,7 @@ struct Done {
 /// [`crate::lint_with`] with the driver's guards; a panic becomes a problem.
 fn lint_document(source: &SourceFile, filter: &RuleFilter, library: &ShaderLibrary) -> FileReport {
     let report =
-        driver::check_source_in(source, filter, library).unwrap_or_else(|message| FileReport {
-            diagnostics: Vec::new(),
-            problems: vec![Problem {
-                message,
-                span: None,
-            }],
-            analysed: false,
-            ..FileReport::default()
-        });
+        driver::check_source_in(source, filter, library).unwrap_or_else(FileReport::unanalysed);
     if source.language == Language::Rust {
         proc_macro2::extra::invalidate_current_thread_spans();
     }
@@ -383,17 +375,8 @@ fn lint_incrementally(
     filter: &RuleFilter,
     library: &ShaderLibrary,
 ) -> FileReport {
-    driver::check_incrementally(cache, source, filter, library).unwrap_or_else(|message| {
-        FileReport {
-            diagnostics: Vec::new(),
-            problems: vec![Problem {
-                message,
-                span: None,
-            }],
-            analysed: false,
-            ..FileReport::default()
-        }
-    })
+    driver::check_incrementally(cache, source, filter, library)
+        .unwrap_or_else(FileReport::unanalysed)
 }
 
 /// A lint result and the text it was made from.

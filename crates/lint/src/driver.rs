@@ -810,16 +810,10 @@ fn lint_or_fix(
 /// A report for a file nested too deeply to parse safely, or `None`.
 fn nesting_guard(source: &SourceFile) -> Option<FileReport> {
     let (_, depth) = crate::suppress::lex(&source.text);
-    (depth > MAX_NESTING).then(|| FileReport {
-        diagnostics: Vec::new(),
-        problems: vec![Problem {
-            message: format!(
-                "brackets nested {depth} levels deep (limit {MAX_NESTING}); file not parsed"
-            ),
-            span: None,
-        }],
-        analysed: false,
-        ..Default::default()
+    (depth > MAX_NESTING).then(|| {
+        FileReport::unanalysed(format!(
+            "brackets nested {depth} levels deep (limit {MAX_NESTING}); file not parsed"
+        ))
     })
 }
 

@@ -91,6 +91,18 @@ pub struct FileReport {
 }
 
 impl FileReport {
+    /// A file that could not be analysed, with the one problem that says why.
+    pub fn unanalysed(message: String) -> Self {
+        FileReport {
+            problems: vec![Problem {
+                message,
+                span: None,
+            }],
+            analysed: false,
+            ..FileReport::default()
+        }
+    }
+
     /// Why the file was skipped on purpose (not an error unless strict).
     pub fn skipped(&self) -> Option<&str> {
         match &self.depth {
