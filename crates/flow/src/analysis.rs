@@ -283,103 +283,100 @@ fn returned_random(f: &Function, facts: &FunctionFacts) -> Option<Summary> {
     found
 }
 
-/// The fact each parameter of each function gets from its callers: the
-/// same at every call site, or nothing. An argument that is an index over
-/// the value another argument passes becomes an index over that parameter.
-fn call_site_seeds(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<Option<Fact>>> {
-    let mut seen: Vec<Vec<Option<Option<Fact>>>> = m
+/// What every call site in the module passes each parameter of each local
+/// function, as `passed(caller, call, i)` says: the value all callers agree
+/// on (`Some`), or `None` where they differ or nothing calls the function.
+fn agreed_at_call_sites<T: Clone>(
+    m: &Module,
+    mut passed: impl FnMut(FunctionId, ValueId, usize) -> T,
+    same: impl Fn(&T, &T) -> bool,
+) -> Vec<Vec<Option<T>>> {
+    let mut seen: Vec<Vec<Option<Option<T>>>> = m
         .functions
         .iter()
         .map(|f| vec![None; f.params.len()])
         .collect();
     for (caller, f) in m.functions.iter().enumerate() {
-        let ff = &facts[caller];
-        for block in &f.blocks {
-            for &v in &block.values {
-                let Op::Call(Callee::Local(callee), args) = &f.values[v].op else {
-                    continue;
-                };
-                let Some(slots) = seen.get_mut(*callee) else {
-                    continue;
-                };
-                let arg_keys: Vec<Key> = args.iter().map(|a| ff.keys[*a]).collect();
-                for (i, slot) in slots.iter_mut().enumerate() {
-                    let passed = args.get(i).and_then(|a| {
-                        let Fact::Index(mut index) = ff.fact_at(f, *a, block_of(f, v)) else {
-                            return None;
-                        };
-                        let unpassed = |k: Key| !arg_keys.contains(&k);
-                        if index.extent.is_some_and(unpassed) {
-                            // The bound the caller tested it against
-                            // stays with the caller.
-                            if let Fact::Index(own) = &ff.facts[*a] {
-                                index = own.clone();
-                            }
-                        }
-                        // An index over another argument survives the
-                        // call as an index over that parameter; a pixel
-                        // index over what the callee cannot see, as a
-                        // pixel index without an extent.
-                        let extent = match index.extent {
-                            Some(k) => match arg_keys.iter().position(|x| *x == k) {
-                                Some(p) => Some(p),
-                                None if index.pixel == Pixelness::Proven => None,
-                                None => return None,
-                            },
-                            None => None,
-                        };
-                        index.evidence.push(Evidence {
-                            span: f.values[*a].span,
-                            message: format!("passed to `{}` here", m.functions[*callee].name),
-                        });
-                        index.extent = extent.map(|p| p as Key | PARAM_SLOT);
-                        Some(Fact::Index(index))
-                    });
-                    *slot = match slot.take() {
-                        None => Some(passed),
-                        Some(prev)
-                            if prev.as_ref().map(strip_evidence)
-                                == passed.as_ref().map(strip_evidence) =>
-                        {
-                            Some(prev)
-                        }
-                        Some(_) => Some(None),
-                    };
-                }
-            }
-        }
-    }
-    seen.into_iter()
-        .map(|s| s.into_iter().map(|x| x.flatten()).collect())
-        .collect()
-}
-
-/// The parameters every caller passes an image or texture dimension
-/// (`shade(gid.xy, textureDimensions(t))`): extents in the callee too.
-fn call_site_extents(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<bool>> {
-    let mut seen: Vec<Vec<Option<bool>>> = m
-        .functions
-        .iter()
-        .map(|f| vec![None; f.params.len()])
-        .collect();
-    for (caller, f) in m.functions.iter().enumerate() {
-        let ff = &facts[caller];
-        for v in &f.values {
-            let Op::Call(Callee::Local(callee), args) = &v.op else {
+        for (v, value) in f.values.iter().enumerate() {
+            let Op::Call(Callee::Local(callee), _) = &value.op else {
                 continue;
             };
             let Some(slots) = seen.get_mut(*callee) else {
                 continue;
             };
             for (i, slot) in slots.iter_mut().enumerate() {
-                let passed = args
-                    .get(i)
-                    .is_some_and(|a| ff.api_extents.contains(&ff.keys[*a]));
-                *slot = Some(slot.unwrap_or(true) && passed);
+                let now = passed(caller, v, i);
+                *slot = match slot.take() {
+                    None => Some(Some(now)),
+                    Some(Some(prev)) if same(&prev, &now) => Some(Some(prev)),
+                    Some(_) => Some(None),
+                };
             }
         }
     }
     seen.into_iter()
+        .map(|s| s.into_iter().map(Option::flatten).collect())
+        .collect()
+}
+
+/// The fact each parameter of each function gets from its callers: the
+/// same at every call site, or nothing. An argument that is an index over
+/// the value another argument passes becomes an index over that parameter.
+fn call_site_seeds(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<Option<Fact>>> {
+    let passed = |caller: FunctionId, v: ValueId, i: usize| -> Option<Fact> {
+        let (f, ff) = (&m.functions[caller], &facts[caller]);
+        let Op::Call(Callee::Local(callee), args) = &f.values[v].op else {
+            return None;
+        };
+        let a = args.get(i)?;
+        let arg_keys: Vec<Key> = args.iter().map(|a| ff.keys[*a]).collect();
+        let Fact::Index(mut index) = ff.fact_at(f, *a, block_of(f, v)) else {
+            return None;
+        };
+        let unpassed = |k: Key| !arg_keys.contains(&k);
+        if index.extent.is_some_and(unpassed) {
+            // The bound the caller tested it against stays with the caller.
+            if let Fact::Index(own) = &ff.facts[*a] {
+                index = own.clone();
+            }
+        }
+        // An index over another argument survives the call as an index
+        // over that parameter; a pixel index over what the callee cannot
+        // see, as a pixel index without an extent.
+        let extent = match index.extent {
+            Some(k) => match arg_keys.iter().position(|x| *x == k) {
+                Some(p) => Some(p),
+                None if index.pixel == Pixelness::Proven => None,
+                None => return None,
+            },
+            None => None,
+        };
+        index.evidence.push(Evidence {
+            span: f.values[*a].span,
+            message: format!("passed to `{}` here", m.functions[*callee].name),
+        });
+        index.extent = extent.map(|p| p as Key | PARAM_SLOT);
+        Some(Fact::Index(index))
+    };
+    let same = |a: &Option<Fact>, b: &Option<Fact>| {
+        a.as_ref().map(strip_evidence) == b.as_ref().map(strip_evidence)
+    };
+    agreed_at_call_sites(m, passed, same)
+        .into_iter()
+        .map(|s| s.into_iter().map(Option::flatten).collect())
+        .collect()
+}
+
+/// The parameters every caller passes an image or texture dimension
+/// (`shade(gid.xy, textureDimensions(t))`): extents in the callee too.
+fn call_site_extents(m: &Module, facts: &[FunctionFacts]) -> Vec<Vec<bool>> {
+    let passed = |caller: FunctionId, v: ValueId, i: usize| {
+        let (f, ff) = (&m.functions[caller], &facts[caller]);
+        matches!(&f.values[v].op, Op::Call(_, args)
+            if args.get(i).is_some_and(|a| ff.api_extents.contains(&ff.keys[*a])))
+    };
+    agreed_at_call_sites(m, passed, |a, b| a == b)
+        .into_iter()
         .map(|s| s.into_iter().map(|x| x == Some(true)).collect())
         .collect()
 }
