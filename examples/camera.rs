@@ -37,8 +37,8 @@ pub fn render(image_width: u32, image_height: u32, random_double: impl Fn() -> f
 }
 
 /// Antialiasing that centers the samples on the pixel corner.
-pub fn jittered_uv(x: u32, y: u32, width: u32, height: u32, rand: impl Fn() -> f32) -> (f32, f32) {
-    let u = (x as f32 + rand() - 0.5) / width as f32;
-    let v = (y as f32 + rand() - 0.5) / height as f32;
+pub fn jittered_uv(x: u32, y: u32, width: u32, height: u32, rng: &mut impl rand::Rng) -> (f32, f32) {
+    let u = (x as f32 + rng.gen::<f32>() - 0.5) / width as f32;
+    let v = (y as f32 + rng.gen::<f32>() - 0.5) / height as f32;
     (u, v)
 }

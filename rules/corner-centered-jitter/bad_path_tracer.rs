@@ -18,13 +18,18 @@ fn render(width: u32, height: u32, spp: u32, rng: &mut impl Rng) -> Vec<f32> {
     out
 }
 
-fn render_rtiow(image_width: usize, image_height: usize, samples: usize) {
+// RTIOW's sampler: a uniform draw in `[0, 1)`.
+fn random_double() -> f64 {
+    rand::random::<f64>()
+}
+
+fn render_rtiow(img: &mut image::Rgb32FImage, image_width: u32, image_height: u32, samples: usize) {
     for j in 0..image_height {
         for i in 0..image_width {
             for _ in 0..samples {
                 let u = (i as f64 + random_double() - 0.5) / image_width as f64; //~ corner-centered-jitter
                 let v = (j as f64 - 0.5 + random_double()) / image_height as f64; //~ corner-centered-jitter
-                shade(u, v);
+                img.put_pixel(i, j, shade(u, v));
             }
         }
     }
@@ -47,4 +52,11 @@ fn ndc_sample(x: u32, y: u32, w: u32, h: u32) -> (f32, f32) {
 fn uv_vector(pixel: UVec2, size: UVec2, rng: &mut impl Rng) -> Vec2 {
     let jitter = Vec2::new(rng.gen::<f32>() - 0.5, rng.gen::<f32>() - 0.5); //~ corner-centered-jitter
     (pixel.as_vec2() + jitter) / size.as_vec2()
+}
+
+fn pixel_ray(x: u32, y: u32, width: u32, height: u32, rng: &mut impl Rng) -> (f32, f32) {
+    // Only the names say `x` and `width` are a pixel and its extent: unsafe fix.
+    let u = (x as f32 + rng.gen::<f32>() - 0.5) / width as f32; //~ corner-centered-jitter
+    let v = (y as f32 - 0.5 + rng.gen::<f32>()) / height as f32; //~ corner-centered-jitter
+    (u, v)
 }

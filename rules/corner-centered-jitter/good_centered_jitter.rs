@@ -55,3 +55,8 @@ fn particle_spawn(i: usize, count: usize) -> f32 {
     // `count` particles, not pixels.
     (i as f32 + rand() - 0.5) / count as f32
 }
+
+fn stratified(i: u32, n: u32, rng: &mut impl rand::Rng) -> f32 {
+    // A stratum of `n`, not a pixel: no name or code says otherwise.
+    (i as f32 + rng.gen::<f32>() - 0.5) / n as f32
+}

@@ -22,3 +22,15 @@ pub fn scatter(points: &mut Vec<f32>, n: usize, rng: &mut impl Rng) {
         points.push((i as f32 + jitter(rng)) / n as f32);
     }
 }
+
+pub fn render_pairs(img: &mut image::RgbImage, rng: &mut impl Rng) {
+    let (w, h) = img.dimensions();
+    for y in 0..h {
+        for x in 0..w {
+            // The pair's second sample is centered, its first is no offset of `x`.
+            let (angle, jy) = (rng.gen::<f32>() - 0.5, rng.gen::<f32>());
+            let v = (y as f32 + jy) / h as f32;
+            img.put_pixel(x, y, shade(angle, v));
+        }
+    }
+}

@@ -722,8 +722,12 @@ impl Analyzer<'_> {
             Op::Use(x) => self.facts[x].clone(),
             Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.facts[x].clone(),
             Op::Construct(parts) => {
-                if let Some(r) = self.same_random(&parts) {
-                    return r;
+                // A vector of samples is a sample; a tuple of them is two
+                // samples, read back field by field.
+                if ty.width >= 2 {
+                    if let Some(r) = self.same_random(&parts) {
+                        return r;
+                    }
                 }
                 if parts.len() >= 2 && parts.len() <= 4 {
                     Fact::Tuple(parts.iter().map(|p| self.facts[*p].clone()).collect())

@@ -46,16 +46,19 @@ struct Jittered {
     index: Index,
     numerator: ValueId,
     divisor: Span,
-    /// The code ties the divisor to the index (not only its name).
-    by_value: bool,
+    /// Only its name says the index is a pixel coordinate (an integer
+    /// parameter `px`): the finding gets no safe fix.
+    named_index: bool,
+    /// The extent as written, without its conversion to float.
+    extent: Option<ValueId>,
 }
 
 impl Q<'_> {
-    /// `v` divides a jittered pixel index by its extent: one the index runs
-    /// over (an image dimension, or a loop bound where the index and the
-    /// extent are named like a pixel coordinate and its extent), or, for an
-    /// index the code proves addresses pixels (an invocation id), a
-    /// divisor named like an extent (`camera.resolution`).
+    /// `v` divides a jittered pixel index by its extent: the extent the
+    /// index runs over (an image dimension, or a loop bound where the index
+    /// and the extent are named like a pixel coordinate and its extent), or, for an index the code proves addresses pixels (an
+    /// invocation id) or an integer parameter named like a pixel
+    /// coordinate, a divisor named like an extent (`camera.resolution`).
     fn jittered_sample(&self, v: ValueId) -> Option<Jittered> {
         let Op::Binary(op, n, d) = *self.op(v) else {
             return None;
@@ -73,7 +76,8 @@ impl Q<'_> {
                 index: index.clone(),
                 numerator: *numerator,
                 divisor: *span,
-                by_value: true,
+                named_index: false,
+                extent: (op == BinOp::Div).then(|| self.as_written(d)),
             });
         }
         // `2.0 * (p + j) / res`: a constant factor is no other grid.
@@ -82,27 +86,110 @@ impl Q<'_> {
             Op::Binary(BinOp::Mul, a, b) if self.constant(b).is_some() => a,
             _ => n,
         };
-        let Fact::Index(index) = &self.facts.facts[n] else {
-            return None;
-        };
         let named_extent = divisor.is_some_and(|d| {
             self.extent_names(d)
                 .iter()
                 .any(|n| crate::names::is_extent_name(n))
         });
-        (op == BinOp::Div
-            && self.f.values[v].ty.is_float()
-            && index.float
-            && index.extent.is_none()
-            && self.is_pixel(index)
-            && named_extent
-            && !self.const_of(d))
-        .then(|| Jittered {
-            index: index.clone(),
+        if op != BinOp::Div || !self.f.values[v].ty.is_float() || !named_extent || self.const_of(d)
+        {
+            return None;
+        }
+        let (index, named_index) = match &self.facts.facts[n] {
+            Fact::Index(index) if index.float && index.extent.is_none() && self.is_pixel(index) => {
+                (index.clone(), false)
+            }
+            Fact::Unknown => (self.jittered_parameter(n, 0)?, true),
+            _ => return None,
+        };
+        Some(Jittered {
+            index,
             numerator: n,
             divisor: self.f.values[d].span,
-            by_value: false,
+            named_index,
+            extent: Some(self.as_written(d)),
         })
+    }
+
+    /// `px as f32 + jx` with `px` an integer parameter named like a pixel
+    /// coordinate and `jx` a random sample: the parameter as an index,
+    /// offset by the sample (and the constants added).
+    fn jittered_parameter(&self, v: ValueId, depth: usize) -> Option<Index> {
+        if depth > 8 {
+            return None;
+        }
+        match *self.op(v) {
+            Op::Use(x) => self.jittered_parameter(x, depth + 1),
+            Op::Binary(op @ (BinOp::Add | BinOp::Sub), a, b) => {
+                let offset = |x: ValueId, sign: f64| match self.facts.facts[x] {
+                    Fact::Random { lo, hi } if sign > 0.0 => Some(Offset::Random { lo, hi }),
+                    Fact::Random { lo, hi } => Some(Offset::Random { lo: -hi, hi: -lo }),
+                    _ => self.constant(x).map(|c| Offset::Exact(c * sign)),
+                };
+                let sign = if op == BinOp::Add { 1.0 } else { -1.0 };
+                let (index, other) = match self.jittered_parameter(a, depth + 1) {
+                    Some(i) => (i, offset(b, sign)?),
+                    None if op == BinOp::Add => (
+                        self.named_parameter_index(b)
+                            .or_else(|| self.jittered_parameter(b, depth + 1))?,
+                        offset(a, 1.0)?,
+                    ),
+                    None => return None,
+                };
+                let offset = index.offset.combined(other)?;
+                Some(Index { offset, ..index })
+            }
+            // `pixel.as_vec2()`
+            Op::Call(_, ref args)
+                if args.len() == 1
+                    && self.f.values[v].ty.is_float()
+                    && self.effect(v) == Some(crate::api::Effect::Convert) =>
+            {
+                let i = self.named_parameter_index(args[0])?;
+                Some(Index {
+                    float: true,
+                    root: i.root,
+                    ..i
+                })
+            }
+            _ => self.named_parameter_index(v).filter(|i| i.float),
+        }
+    }
+
+    /// The term of the sum `v` that is the jittered parameter (where the
+    /// label goes).
+    fn parameter_term(&self, v: ValueId, depth: usize) -> Option<ValueId> {
+        if depth > 8 {
+            return None;
+        }
+        match *self.op(v) {
+            Op::Use(x) => self.parameter_term(x, depth + 1),
+            Op::Binary(BinOp::Add | BinOp::Sub, a, b) => self
+                .parameter_term(a, depth + 1)
+                .or_else(|| self.parameter_term(b, depth + 1)),
+            _ => self.jittered_parameter(v, depth + 1).map(|_| v),
+        }
+    }
+
+    /// The value `v` converts, as the code reads it (`dims` of
+    /// `vec2<f32>(dims)`, `w` of `w as f32`).
+    fn as_written(&self, mut v: ValueId) -> ValueId {
+        for _ in 0..6 {
+            match self.op(v) {
+                Op::Cast(x) | Op::Unary(UnOp::Deref, x) => v = *x,
+                Op::Call(_, args)
+                    if !args.is_empty()
+                        && matches!(
+                            self.effect(v),
+                            Some(crate::api::Effect::Convert | crate::api::Effect::Unwrap)
+                        ) =>
+                {
+                    v = args[0]
+                }
+                _ => break,
+            }
+        }
+        v
     }
 
     fn jitter_through_conversions(&self, mut v: ValueId) -> ValueId {
@@ -136,7 +223,7 @@ impl Q<'_> {
             f.values[v].span
         };
         let root_is_int = f.values[index.root].ty.is_int() || !f.values[index.root].ty.is_float();
-        let mut safe = root_is_int && c.by_value;
+        let mut safe = root_is_int && !c.named_index;
         // The offset alone has mean 0 (`rand() - 0.5`, a `let` or a helper
         // holding it): the finding and the fix go on it.
         let offset = strip_use(f, sample);
@@ -144,24 +231,33 @@ impl Q<'_> {
         let (primary, fix) = if zero_mean {
             let span = f.values[offset].span;
             // A `let` read elsewhere too would change there as well.
+            // A tuple destructured by `let (jx, jy) = (…, …)` that nothing
+            // reads whole is no read of its parts.
+            let unread = |u: ValueId| {
+                self.facts.users[u]
+                    .iter()
+                    .all(|w| matches!(self.op(*w), Op::Opaque(_)))
+            };
             let reads = self.facts.users[offset]
                 .iter()
-                .filter(|u| !matches!(self.op(**u), Op::Opaque(_)))
+                .filter(|u| match self.op(**u) {
+                    Op::Opaque(_) => false,
+                    Op::Construct(_) => !unread(**u),
+                    _ => true,
+                })
                 .count();
             safe &= reads <= 1;
-            let plan = match self.minus_half(offset) {
-                Some((sum, keep)) => FixPlan::DropOffset {
-                    sum: f.values[sum].span,
-                    keep: f.values[keep].span,
-                },
-                None => FixPlan::AddHalf { target: span },
+            let plan = match (self.minus_half_each(offset), self.centered_range(offset)) {
+                (Some(parts), _) => FixPlan::DropOffset { parts },
+                (None, Some((range, inclusive))) => FixPlan::UnitRange { range, inclusive },
+                (None, None) => FixPlan::AddHalf { target: span },
             };
             (span, Some(plan))
         } else {
-            let plan = match self.minus_half_in_sum(numerator, 0) {
-                Some((sum, keep)) => Some(FixPlan::DropOffset {
-                    sum: f.values[sum].span,
-                    keep: f.values[keep].span,
+            let minus_half = self.minus_half_in_sum(numerator, 0);
+            let plan = match minus_half {
+                Some((sum, keep, _)) => Some(FixPlan::DropOffset {
+                    parts: vec![(f.values[sum].span, f.values[keep].span)],
                 }),
                 None => self
                     .centerless_index(numerator, 0)
@@ -171,14 +267,21 @@ impl Q<'_> {
             };
             let inside = |s: Span| mapped.contains(s);
             let plan = plan.filter(|p| match p {
-                FixPlan::DropOffset { sum, .. } => inside(*sum),
+                FixPlan::DropOffset { parts } => parts.iter().all(|(sum, _)| inside(*sum)),
                 FixPlan::AddHalf { target } => inside(*target),
                 _ => false,
             });
-            (mapped, plan)
+            // `x + rand() - 0.5`: the offset is the sample and the half.
+            let offset = minus_half.and_then(|(_, _, half)| {
+                let (s, h) = (f.values[sample].span, f.values[half].span);
+                let joined = Span::new(s.start.min(h.start), s.end.max(h.end));
+                mapped.contains(joined).then_some(joined)
+            });
+            (offset.unwrap_or(mapped), plan)
         };
+        let offset_alone = zero_mean || primary != mapped;
         let mut labels = self.labels(index);
-        if !zero_mean {
+        if !offset_alone {
             labels.push(Evidence {
                 span: f.values[sample].span,
                 message: "a random sample here".to_string(),
@@ -186,15 +289,24 @@ impl Q<'_> {
         }
         let operand = self
             .centerless_index(numerator, 0)
+            .or_else(|| self.parameter_term(numerator, 0))
             .map_or(at, |i| f.values[i].span);
         labels.push(Evidence {
             span: operand,
             message: "added to the pixel index here, which has no center offset".to_string(),
         });
+        // A WGSL `let` is its initializer: then the conversion's argument
+        // as written.
+        let extent = match c.extent {
+            Some(e) if divisor.contains(f.values[e].span) => super::text_of(f.values[e].span),
+            Some(_) => format!("{{inner:{}:{}}}", divisor.start, divisor.end),
+            None => "{text}".to_string(),
+        };
         labels.push(Evidence {
             span: divisor,
-            message: "then divided by the extent `{text}` here".to_string(),
+            message: format!("then divided by the extent `{extent}` here"),
         });
+        let (lo, hi) = (shown(lo), shown(hi));
         let range = format!("[{}, {})", signed(&name, lo), signed(&name, hi));
         Some(Finding {
             rule: "corner-centered-jitter",
@@ -202,7 +314,7 @@ impl Q<'_> {
                 "random offset in `[{lo}, {hi})` centers the samples of pixel `{name}` on its corner"
             ),
             primary,
-            primary_label: if zero_mean {
+            primary_label: if offset_alone {
                 "this offset has mean 0, not 0.5"
             } else {
                 "the offsets added to this index have mean 0, not 0.5"
@@ -236,27 +348,70 @@ impl Q<'_> {
         }
     }
 
+    /// `rng.gen_range(-0.5..0.5)`: the range's span, and whether it is
+    /// inclusive.
+    fn centered_range(&self, v: ValueId) -> Option<(Span, bool)> {
+        let Op::Call(callee, args) = self.op(v) else {
+            return None;
+        };
+        if self.effect(v) != Some(crate::api::Effect::RandomRange) {
+            return None;
+        }
+        let range = *args.get(usize::from(matches!(callee, Callee::Method(_))))?;
+        let Op::Range {
+            start: Some(lo),
+            end: Some(hi),
+            inclusive,
+        } = *self.op(range)
+        else {
+            return None;
+        };
+        (self.constant(lo) == Some(-0.5) && self.constant(hi) == Some(0.5))
+            .then_some((self.f.values[range].span, inclusive))
+    }
+
+    /// [`Self::minus_half`] of the offset, or of each component of a
+    /// vector of them (`vec2(rand() - 0.5, rand() - 0.5)`).
+    fn minus_half_each(&self, v: ValueId) -> Option<Vec<(Span, Span)>> {
+        let span =
+            |(sum, keep): (ValueId, ValueId)| (self.f.values[sum].span, self.f.values[keep].span);
+        if let Some(one) = self.minus_half(v) {
+            return Some(vec![span(one)]);
+        }
+        let parts = match self.op(v) {
+            Op::Construct(parts) => parts,
+            Op::Call(_, args) if self.effect(v) == Some(crate::api::Effect::VectorNew) => args,
+            _ => return None,
+        };
+        parts
+            .iter()
+            .map(|p| self.minus_half(strip_use(self.f, *p)).map(span))
+            .collect()
+    }
+
     /// The `- 0.5` in the sum of an index and a sample in `[0, 1)`
     /// (`x + rand() - 0.5`, `x - 0.5 + rand()`): the sum it is subtracted
-    /// in and the operand that stays.
-    fn minus_half_in_sum(&self, v: ValueId, depth: usize) -> Option<(ValueId, ValueId)> {
+    /// in, the operand that stays and the half.
+    fn minus_half_in_sum(&self, v: ValueId, depth: usize) -> Option<(ValueId, ValueId, ValueId)> {
         if depth > 8 {
             return None;
         }
         match *self.op(v) {
             Op::Use(x) | Op::Cast(x) => self.minus_half_in_sum(x, depth + 1),
-            Op::Binary(BinOp::Sub, a, h)
-                if self.constant(h) == Some(0.5)
-                    && matches!(self.facts.facts[a], Fact::Index(_)) =>
-            {
-                Some((v, a))
+            Op::Binary(BinOp::Sub, a, h) if self.constant(h) == Some(0.5) && self.indexed(a) => {
+                Some((v, a, h))
             }
             Op::Binary(BinOp::Add | BinOp::Sub, a, b) => [a, b]
                 .into_iter()
-                .filter(|x| matches!(self.facts.facts[*x], Fact::Index(_)))
+                .filter(|x| self.indexed(*x))
                 .find_map(|x| self.minus_half_in_sum(x, depth + 1)),
             _ => None,
         }
+    }
+
+    /// `v` is an index, or a sum with a jittered parameter in it.
+    fn indexed(&self, v: ValueId) -> bool {
+        matches!(self.facts.facts[v], Fact::Index(_)) || self.parameter_term(v, 0).is_some()
     }
 
     /// The random sample added to the index `v` (through conversions and
@@ -275,6 +430,8 @@ impl Q<'_> {
                         Fact::Index(i) if matches!(i.offset, Offset::Random { .. }) => {
                             self.random_term(x, depth + 1)
                         }
+                        // A jittered parameter's sum has no fact of its own.
+                        Fact::Unknown => self.random_term(x, depth + 1),
                         _ => None,
                     })
             }
@@ -303,6 +460,12 @@ impl Q<'_> {
             _ => None,
         }
     }
+}
+
+/// A bound as a message prints it: a sample made of 32 bits reaches
+/// `0.5000000000000002`, which reads as `0.5`.
+fn shown(c: f64) -> f64 {
+    (c * 1e6).round() / 1e6
 }
 
 /// `x - 0.5`, `x + 0.5`, `x`: the name plus a constant, as a note reads it.

@@ -43,9 +43,12 @@ pub enum FixPlan {
     /// `p + 0.5` (`sum`) → `p` (`keep`); before a truncation to a signed
     /// integer, `floor(p)` (truncation is not floor below zero).
     DropHalf { sum: Span, keep: Span, signed: bool },
-    /// `s - 0.5` (`sum`) → `s` (`keep`): a random offset moved from
-    /// `[-0.5, 0.5)` back onto the pixel, `[0, 1)`.
-    DropOffset { sum: Span, keep: Span },
+    /// Each `s - 0.5` (`sum`) → `s` (`keep`): a random offset (or each
+    /// component of a vector of them) moved from `[-0.5, 0.5)` back onto
+    /// the pixel, `[0, 1)`.
+    DropOffset { parts: Vec<(Span, Span)> },
+    /// The range `-0.5..0.5` of a random draw → `0.0..1.0` (`..=` kept).
+    UnitRange { range: Span, inclusive: bool },
     /// `i` → `min(i, E - 1)`, in the type of the conversion `target` that
     /// made the index.
     ClampToLast {

@@ -57,21 +57,54 @@ pub fn spell(
                 }],
             ))
         }
-        FixPlan::DropOffset { sum, keep } => {
-            let (_, edits) = spell(
-                &FixPlan::DropHalf {
-                    sum: *sum,
-                    keep: *keep,
-                    signed: false,
-                },
-                source,
-                language,
-            )?;
+        FixPlan::DropOffset { parts } => {
+            let mut edits = Vec::new();
+            for (sum, keep) in parts {
+                let keep_text = text(*keep);
+                // `(rand() - 0.5)` → `rand()`: a sample's own parentheses
+                // go with the half, a call's stay.
+                let before = source.text.get(..sum.start)?.trim_end();
+                let after = source.text.get(sum.end..)?.trim_start();
+                let grouped = before.ends_with('(')
+                    && after.starts_with(')')
+                    && !before[..before.len() - 1].trim_end().ends_with(|c: char| {
+                        c.is_alphanumeric() || matches!(c, '_' | '>' | ']' | ')')
+                    });
+                edits.push(if grouped && is_operand_alone(keep_text) {
+                    Edit {
+                        span: Span::new(before.len() - 1, source.text.len() - after.len() + 1),
+                        replacement: keep_text.to_string(),
+                    }
+                } else if keep.start == sum.start {
+                    // `x + rand() - 0.5`: only the half goes.
+                    Edit {
+                        span: Span::new(keep.end, sum.end),
+                        replacement: String::new(),
+                    }
+                } else if keep.end == sum.end {
+                    Edit {
+                        span: Span::new(sum.start, keep.start),
+                        replacement: String::new(),
+                    }
+                } else {
+                    Edit {
+                        span: span(*sum),
+                        replacement: keep_text.to_string(),
+                    }
+                });
+            }
             Some((
                 "use an offset in `[0, 1)`, which is centered on the pixel".to_string(),
                 edits,
             ))
         }
+        FixPlan::UnitRange { range, inclusive } => Some((
+            "use an offset in `[0, 1)`, which is centered on the pixel".to_string(),
+            vec![Edit {
+                span: span(*range),
+                replacement: if *inclusive { "0.0..=1.0" } else { "0.0..1.0" }.into(),
+            }],
+        )),
         FixPlan::DropHalf { sum, keep, signed } => {
             let keep_text = text(*keep);
             // The sum's own parentheses, not a call's: `(p + 0.5) as usize`.
@@ -437,6 +470,23 @@ fn fill_texts(message: &str, source: &SourceFile) -> String {
     }
     out.push_str(rest);
     out
+}
+
+/// A name, a path, a field or a call (`rand::random::<f32>()`,
+/// `hash2(p ^ k)`): nothing outside its brackets binds looser than it.
+fn is_operand_alone(text: &str) -> bool {
+    let mut depth = 0i32;
+    for c in text.chars() {
+        match c {
+            '(' | '[' | '<' => depth += 1,
+            ')' | ']' | '>' => depth -= 1,
+            c if depth == 0 && !(c.is_alphanumeric() || matches!(c, '_' | '.' | ':')) => {
+                return false
+            }
+            _ => {}
+        }
+    }
+    depth == 0 && !text.is_empty()
 }
 
 /// `text`, parenthesized unless it is a name, a field or a call.
