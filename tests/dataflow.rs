@@ -211,6 +211,29 @@ fn main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 }
 
 #[test]
+fn a_rust_minus_half_on_a_shadowed_value_is_no_twin() {
+    let text = "pub fn f(width: u32) -> Vec<(f32, f32)> {
+    (0..width)
+        .map(|x| {
+            let c = x as f32 + 0.5;
+            let left = c - 0.5;
+            let c = (x + 1) as f32 + 0.5;
+            (left, (c + 0.5) / width as f32)
+        })
+        .collect()
+}";
+    check(text, &["7:double-half-offset"]);
+    // `c - 0.5` after the shadowing is on the `c` that gets the half.
+    check(
+        &text.replace(
+            "let left = c - 0.5;\n            let c = (x + 1) as f32 + 0.5;",
+            "let c = (x + 1) as f32 + 0.5;\n            let left = c - 0.5;",
+        ),
+        &[],
+    );
+}
+
+#[test]
 fn a_test_against_one_of_another_value_of_the_same_name_is_no_clamp() {
     let text = "pub struct T {
     pub width: usize,

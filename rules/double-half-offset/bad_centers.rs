@@ -39,3 +39,35 @@ pub fn render(image_width: u32, image_height: u32, upper_left: f64, du: f64, dv:
     }
     centers
 }
+
+pub fn shadowed(width: u32, height: u32) -> Vec<(f32, f32)> {
+    let mut out = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            // `c - 0.5` is the column's left edge; the row's `c` gets a second half.
+            let c = x as f32 + 0.5;
+            let left = c - 0.5;
+            let c = y as f32 + 0.5;
+            out.push((left, (c + 0.5) / height as f32)); //~ double-half-offset
+        }
+    }
+    out
+}
+
+fn center(i: u32) -> f32 {
+    i as f32 + 0.5
+}
+
+pub fn helper_centers(width: u32) -> Vec<f32> {
+    (0..width)
+        .map(|x| (center(x) + 0.5) / width as f32) //~ double-half-offset
+        .collect()
+}
+
+fn to_uv(c: f32, width: u32) -> f32 {
+    (c + 0.5) / width as f32 //~ double-half-offset
+}
+
+pub fn caller_centers(width: u32) -> Vec<f32> {
+    (0..width).map(|x| to_uv(x as f32 + 0.5, width)).collect()
+}

@@ -72,3 +72,34 @@ pub fn snapped(rect_x: f32) -> f32 {
     // A rectangle edge moved onto a pixel center for crisp 1px lines.
     rect_x.floor() + 0.5
 }
+
+pub fn shadowed_edges(width: u32, height: u32) -> Vec<f32> {
+    let mut out = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            // The row's `c` has both its edges: the twin is on this `c`.
+            let c = x as f32 + 0.5;
+            let c = c + y as f32 * width as f32;
+            let top = c - 0.5;
+            let bottom = c + 0.5;
+            out.push(bottom - top);
+        }
+    }
+    out
+}
+
+fn edge(i: u32) -> f32 {
+    i as f32
+}
+
+pub fn helper_edges(width: u32) -> Vec<f32> {
+    (0..width).map(|x| (edge(x) + 0.5) / width as f32).collect()
+}
+
+fn to_uv_edge(c: f32, width: u32) -> f32 {
+    (c + 0.5) / width as f32
+}
+
+pub fn caller_edges(width: u32) -> Vec<f32> {
+    (0..width).map(|x| to_uv_edge(x as f32, width)).collect()
+}

@@ -329,6 +329,14 @@ pub fn path_effect(path: &str) -> Option<Effect> {
         .map(|(_, e)| *e)
 }
 
+/// Texture functions that read the 2×2 texels around a coordinate: the
+/// point they take is a texel corner.
+const GATHERS: &[&str] = &["textureGather", "textureGatherCompare"];
+
+pub fn is_gather(path: &str) -> bool {
+    GATHERS.iter().any(|p| path_matches(path, p))
+}
+
 pub fn method_effect(name: &str) -> Option<Effect> {
     METHODS.iter().find(|(m, _)| *m == name).map(|(_, e)| *e)
 }

@@ -10,6 +10,7 @@ use crate::names;
 
 mod corner_aligned_extent;
 mod corner_centered_jitter;
+mod double_half_offset;
 mod index_as_position;
 mod integer_division_before_cast;
 mod missing_half_offset;
@@ -21,6 +22,7 @@ mod unclamped_texel_index;
 
 pub use corner_aligned_extent::corner_aligned_extent;
 pub use corner_centered_jitter::corner_centered_jitter;
+pub use double_half_offset::double_half_offset;
 pub use index_as_position::index_as_position;
 pub use integer_division_before_cast::integer_division_before_cast;
 pub use missing_half_offset::{missing_half_offset, periodic_normalizations};
@@ -47,6 +49,9 @@ pub enum FixPlan {
     /// component of a vector of them) moved from `[-0.5, 0.5)` back onto
     /// the pixel, `[0, 1)`.
     DropOffset { parts: Vec<(Span, Span)> },
+    /// `c + 0.5` (`sum`) → `c`: the `half` and its `+` go, a second
+    /// half-pixel offset on a value already at pixel centers.
+    DropSecondHalf { sum: Span, half: Span },
     /// The range `-0.5..0.5` of a random draw → `0.0..1.0` (`..=` kept).
     UnitRange { range: Span, inclusive: bool },
     /// `i` → `min(i, E - 1)`, in the type of the conversion `target` that

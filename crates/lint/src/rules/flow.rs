@@ -57,45 +57,30 @@ pub fn spell(
                 }],
             ))
         }
-        FixPlan::DropOffset { parts } => {
-            let mut edits = Vec::new();
-            for (sum, keep) in parts {
-                let keep_text = text(*keep);
-                // `(rand() - 0.5)` → `rand()`: a sample's own parentheses
-                // go with the half, a call's stay.
-                let before = source.text.get(..sum.start)?.trim_end();
-                let after = source.text.get(sum.end..)?.trim_start();
-                let grouped = before.ends_with('(')
-                    && after.starts_with(')')
-                    && !before[..before.len() - 1].trim_end().ends_with(|c: char| {
-                        c.is_alphanumeric() || matches!(c, '_' | '>' | ']' | ')')
-                    });
-                edits.push(if grouped && is_operand_alone(keep_text) {
-                    Edit {
-                        span: Span::new(before.len() - 1, source.text.len() - after.len() + 1),
-                        replacement: keep_text.to_string(),
-                    }
-                } else if keep.start == sum.start {
-                    // `x + rand() - 0.5`: only the half goes.
-                    Edit {
-                        span: Span::new(keep.end, sum.end),
-                        replacement: String::new(),
-                    }
-                } else if keep.end == sum.end {
-                    Edit {
-                        span: Span::new(sum.start, keep.start),
-                        replacement: String::new(),
-                    }
-                } else {
-                    Edit {
-                        span: span(*sum),
-                        replacement: keep_text.to_string(),
-                    }
-                });
-            }
+        FixPlan::DropOffset { parts } => Some((
+            "use an offset in `[0, 1)`, which is centered on the pixel".to_string(),
+            parts
+                .iter()
+                .map(|(sum, keep)| drop_term(source, *sum, *keep))
+                .collect::<Option<_>>()?,
+        )),
+        FixPlan::DropSecondHalf { sum, half } => {
+            // The other operand: the text on the far side of the `+`.
+            let keep = if half.end == sum.end {
+                let head = source.text.get(sum.start..half.start)?;
+                let plus = head.rfind('+')?;
+                halfpixel_flow::ir::Span::new(sum.start, sum.start + head[..plus].trim_end().len())
+            } else if half.start == sum.start {
+                let tail = source.text.get(half.end..sum.end)?;
+                let plus = tail.find('+')?;
+                let rest = &tail[plus + 1..];
+                halfpixel_flow::ir::Span::new(sum.end - rest.trim_start().len(), sum.end)
+            } else {
+                return None;
+            };
             Some((
-                "use an offset in `[0, 1)`, which is centered on the pixel".to_string(),
-                edits,
+                "remove the second offset".to_string(),
+                vec![drop_term(source, *sum, keep)?],
             ))
         }
         FixPlan::UnitRange { range, inclusive } => Some((
@@ -470,6 +455,47 @@ fn fill_texts(message: &str, source: &SourceFile) -> String {
     }
     out.push_str(rest);
     out
+}
+
+/// The edit that turns the sum `sum` into its operand `keep`: the other
+/// term and its operator go, and so do the sum's own parentheses when
+/// `keep` stands alone (`(rand() - 0.5)` → `rand()`, `(cx + 0.5) / w` →
+/// `cx / w`); a call's parentheses stay.
+fn drop_term(
+    source: &SourceFile,
+    sum: halfpixel_flow::ir::Span,
+    keep: halfpixel_flow::ir::Span,
+) -> Option<Edit> {
+    let keep_text = source.text.get(keep.start..keep.end)?;
+    let before = source.text.get(..sum.start)?.trim_end();
+    let after = source.text.get(sum.end..)?.trim_start();
+    let grouped = before.ends_with('(')
+        && after.starts_with(')')
+        && !before[..before.len() - 1]
+            .trim_end()
+            .ends_with(|c: char| c.is_alphanumeric() || matches!(c, '_' | '>' | ']' | ')'));
+    Some(if grouped && is_operand_alone(keep_text) {
+        Edit {
+            span: Span::new(before.len() - 1, source.text.len() - after.len() + 1),
+            replacement: keep_text.to_string(),
+        }
+    } else if keep.start == sum.start {
+        // `x + rand() - 0.5`: only the other term goes.
+        Edit {
+            span: Span::new(keep.end, sum.end),
+            replacement: String::new(),
+        }
+    } else if keep.end == sum.end {
+        Edit {
+            span: Span::new(sum.start, keep.start),
+            replacement: String::new(),
+        }
+    } else {
+        Edit {
+            span: span(sum),
+            replacement: keep_text.to_string(),
+        }
+    })
 }
 
 /// A name, a path, a field or a call (`rand::random::<f32>()`,

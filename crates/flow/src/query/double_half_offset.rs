@@ -1,0 +1,303 @@
+//! `double-half-offset`: `+ 0.5` added to a value that is already at pixel
+//! centers: an integer converted to float that already got its `+ 0.5`
+//! (directly, through a helper's summary or from every caller), a
+//! fragment's `@builtin(position)`, or a scaled index whose base already
+//! holds half a pixel delta (RTIOW v4's `pixel00_loc`).
+
+use super::{Finding, FixPlan, Q};
+use crate::analysis::{strip_use, ModuleFacts};
+use crate::api::{self, Effect};
+use crate::facts::{Evidence, Fact, Key, Offset};
+use crate::ir::*;
+use std::collections::HashSet;
+
+/// `double-half-offset`: a second half-pixel offset, decided by value.
+pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
+    let mut out = Vec::new();
+    for (f, ff) in m.functions.iter().zip(&facts.functions) {
+        let q = Q { f, facts: ff };
+        let mut twins: Option<HashSet<Key>> = None;
+        for block in &f.blocks {
+            for &v in &block.values {
+                let Op::Binary(BinOp::Add, l, r) = *q.op(v) else {
+                    continue;
+                };
+                let (base, half) = if q.is_half(r) {
+                    (l, r)
+                } else if q.is_half(l) {
+                    (r, l)
+                } else {
+                    continue;
+                };
+                let (evidence, on_base) = match q.carries_half(base, 0) {
+                    Some(e) => (e, false),
+                    None => match q.base_carries_half(v, base) {
+                        Some(e) => (e, true),
+                        None => continue,
+                    },
+                };
+                let twins = twins.get_or_insert_with(|| q.minus_half_keys());
+                if twins.contains(&ff.keys[strip_use(f, base)]) || q.gathers_at(v, 0) {
+                    continue;
+                }
+                out.push(q.double_half_finding(v, base, half, evidence, on_base));
+            }
+        }
+    }
+    out
+}
+
+impl Q<'_> {
+    /// `0.5`, `Vec2::splat(0.5)`, `vec2(0.5, 0.5)`, `vec2<f32>(0.5)`.
+    fn is_half(&self, v: ValueId) -> bool {
+        if self.constant(v) == Some(0.5) {
+            return true;
+        }
+        match (self.op(v), self.effect(v)) {
+            (Op::Call(_, args), Some(Effect::Splat | Effect::VectorNew)) => {
+                !args.is_empty() && args.iter().all(|a| self.constant(*a) == Some(0.5))
+            }
+            _ => false,
+        }
+    }
+
+    /// Why `v` is already at pixel centers: an integer (converted to
+    /// float) that got `+ 0.5`, a fragment position or its `x`/`y`/`xy`,
+    /// whole pixels away from either, or a vector of them.
+    fn carries_half(&self, v: ValueId, depth: usize) -> Option<Evidence> {
+        if depth > 8 {
+            return None;
+        }
+        let f = self.f;
+        let v = strip_use(f, v);
+        if let Fact::Index(i) = &self.facts.facts[v] {
+            let centered = i.float
+                && matches!(i.offset, Offset::Exact(c) if (c - 0.5).fract() == 0.0 && c > 0.0);
+            if centered {
+                return Some(self.center_evidence(v));
+            }
+        }
+        match self.op(v) {
+            Op::Param(n) => {
+                let p = &f.params[*n];
+                (p.builtin == Some(Builtin::FragPosition)).then(|| Evidence {
+                    span: p.span,
+                    message: format!(
+                        "`{}` is the fragment position, already at pixel centers",
+                        p.name
+                    ),
+                })
+            }
+            // A conversion to an integer drops the half.
+            Op::Cast(x) if f.values[v].ty.is_float() && !f.values[*x].ty.is_int() => {
+                self.carries_half(*x, depth + 1)
+            }
+            Op::Field(x, comp) if matches!(comp.as_str(), "x" | "y" | "xy") => {
+                self.carries_half(*x, depth + 1)
+            }
+            Op::Binary(op @ (BinOp::Add | BinOp::Sub), a, b) => {
+                let (a, b) = (*a, *b);
+                if *op == BinOp::Add {
+                    for (x, h) in [(a, b), (b, a)] {
+                        if self.is_half(h) && self.integer_as_float(x) {
+                            return Some(self.center_evidence(v));
+                        }
+                    }
+                }
+                // Whole-pixel steps keep a center a center.
+                let whole = |x: ValueId| self.constant(x).is_some_and(|c| c.fract() == 0.0);
+                if whole(b) {
+                    self.carries_half(a, depth + 1)
+                } else if *op == BinOp::Add && whole(a) {
+                    self.carries_half(b, depth + 1)
+                } else {
+                    None
+                }
+            }
+            Op::Construct(parts) | Op::Call(_, parts)
+                if parts.len() >= 2
+                    && (matches!(self.op(v), Op::Construct(_))
+                        || self.effect(v) == Some(Effect::VectorNew)) =>
+            {
+                let first = self.carries_half(parts[0], depth + 1)?;
+                self.carries_half(parts[1], depth + 1)?;
+                Some(first)
+            }
+            _ => None,
+        }
+    }
+
+    /// The label of a value that is a pixel center: where its half was
+    /// added, or the parameter every caller passes a center.
+    fn center_evidence(&self, v: ValueId) -> Evidence {
+        match self.op(v) {
+            Op::Param(n) => Evidence {
+                span: self.f.params[*n].span,
+                message: format!(
+                    "every call passes `{}` a pixel center",
+                    self.f.params[*n].name
+                ),
+            },
+            Op::Call(Callee::Local(_), _) => Evidence {
+                span: self.f.values[v].span,
+                message: "`{text}` returns the pixel center".to_string(),
+            },
+            _ => Evidence {
+                span: self.f.values[v].span,
+                message: "`{text}` already is the pixel center".to_string(),
+            },
+        }
+    }
+
+    /// An integer converted to float (an index or any other integer: the
+    /// `+ 0.5` after it is the center convention whatever it counts).
+    fn integer_as_float(&self, v: ValueId) -> bool {
+        let v = strip_use(self.f, v);
+        if matches!(&self.facts.facts[v], Fact::Index(i) if i.float && i.offset == Offset::Exact(0.0))
+        {
+            return true;
+        }
+        let converted = match self.op(v) {
+            Op::Cast(x) => Some(*x),
+            Op::Call(_, args) if self.effect(v) == Some(Effect::Convert) => args.first().copied(),
+            _ => None,
+        };
+        self.f.values[v].ty.is_float()
+            && converted.is_some_and(|x| self.f.values[strip_use(self.f, x)].ty.is_int())
+    }
+
+    /// RTIOW v4's camera with v3's loop: `(i as f64 + 0.5) * du` added to
+    /// a base `pixel00_loc` that already holds `0.5 * (du + dv)`.
+    fn base_carries_half(&self, add: ValueId, base: ValueId) -> Option<Evidence> {
+        if !self.integer_as_float(base) {
+            return None;
+        }
+        let f = self.f;
+        let mut up = add;
+        for _ in 0..4 {
+            match self.facts.users[up].as_slice() {
+                [u] if matches!(self.op(*u), Op::Cast(_) | Op::Use(_)) => up = *u,
+                _ => break,
+            }
+        }
+        let product = *self.facts.users[up]
+            .iter()
+            .find(|u| matches!(self.op(**u), Op::Binary(BinOp::Mul, ..)))?;
+        // The sums the scaled index is a term of.
+        let mut term = product;
+        for _ in 0..8 {
+            let sum = *self.facts.users[term].iter().find(|u| {
+                matches!(
+                    self.op(**u),
+                    Op::Binary(BinOp::Add | BinOp::Sub, ..) | Op::Use(_)
+                )
+            })?;
+            if let Op::Binary(_, a, b) = *self.op(sum) {
+                let other = if a == term { b } else { a };
+                let def = strip_use(f, other);
+                if def != other && self.holds_half_delta(def, 0) {
+                    let name = f.values[other]
+                        .name
+                        .clone()
+                        .or_else(|| f.values[def].name.clone())
+                        .unwrap_or_else(|| "the base".to_string());
+                    return Some(Evidence {
+                        span: f.values[def].span,
+                        message: format!("`{name}` already includes half a pixel here"),
+                    });
+                }
+            }
+            term = sum;
+        }
+        None
+    }
+
+    /// A sum with a term `0.5 * d`, `d * 0.5` or `d / 2.0`.
+    fn holds_half_delta(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        match *self.op(v) {
+            Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
+                self.holds_half_delta(strip_use(self.f, a), depth + 1)
+                    || self.holds_half_delta(strip_use(self.f, b), depth + 1)
+            }
+            Op::Binary(BinOp::Mul, a, b) => self.is_half(a) || self.is_half(b),
+            Op::Binary(BinOp::Div, _, b) => self.constant(b) == Some(2.0),
+            _ => false,
+        }
+    }
+
+    /// `textureGather(…, (center + 0.5) / dims)`: a gather reads the 2×2
+    /// texels around a corner, so the corner is the point.
+    fn gathers_at(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Cast(_) | Op::Use(_) | Op::Binary(BinOp::Mul | BinOp::Div, ..) => {
+                self.gathers_at(u, depth + 1)
+            }
+            Op::Call(Callee::Path(p), _) => api::is_gather(p),
+            _ => false,
+        })
+    }
+
+    /// The keys of every `c` in a `c - 0.5` of the function: `c - 0.5`
+    /// beside `c + 0.5` are the two edges of the pixel around its center,
+    /// not a second offset. By value: a `c - 0.5` on another `c` (a
+    /// shadowing `let`) says nothing of this one.
+    fn minus_half_keys(&self) -> HashSet<Key> {
+        self.f
+            .values
+            .iter()
+            .filter_map(|val| match val.op {
+                Op::Binary(BinOp::Sub, l, r) if self.is_half(r) => {
+                    Some(self.facts.keys[strip_use(self.f, l)])
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn double_half_finding(
+        &self,
+        add: ValueId,
+        base: ValueId,
+        half: ValueId,
+        evidence: Evidence,
+        on_base: bool,
+    ) -> Finding {
+        let f = self.f;
+        let (sum, keep) = (f.values[add].span, f.values[base].span);
+        // A WGSL `let` operand's span is its definition: then its name.
+        let base_text = match &f.values[base].name {
+            Some(name) if !sum.contains(keep) => name.clone(),
+            _ => super::text_of(keep),
+        };
+        let message = if on_base {
+            format!(
+                "`{}` gets a half-pixel offset on top of a base that already holds one",
+                super::text_of(sum)
+            )
+        } else {
+            format!("`{base_text}` is already at pixel centers; adding 0.5 again moves it to a pixel corner")
+        };
+        let half = f.values[half].span;
+        let fix = sum
+            .contains(half)
+            .then_some(FixPlan::DropSecondHalf { sum, half });
+        Finding {
+            rule: "double-half-offset",
+            message,
+            primary: sum,
+            primary_label: "the second half-pixel offset".to_string(),
+            labels: vec![evidence],
+            notes: vec![
+                "pixel `i` has its center at `i + 0.5`; `i + 1.0` is the corner it shares with pixel `i + 1`, so every sample lands between four pixels".to_string(),
+            ],
+            fix,
+            fix_is_safe: true,
+        }
+    }
+}
