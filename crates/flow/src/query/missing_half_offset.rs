@@ -49,7 +49,7 @@ pub fn missing_half_offset(
     configured: &names::Configured,
 ) -> Vec<Finding> {
     let mut out = Vec::new();
-    for (f, ff) in m.functions.iter().zip(&facts.functions) {
+    for (fid, (f, ff)) in m.functions.iter().zip(&facts.functions).enumerate() {
         let q = Q { f, facts: ff };
         let far_edges = q.far_edges();
         let edge_sums = q.edge_sums();
@@ -64,6 +64,9 @@ pub fn missing_half_offset(
                     continue;
                 };
                 let index = &c.index;
+                if c.tie == Tie::Name && q.extent_left_with_callers(fid, index.root, m, facts) {
+                    continue;
+                }
                 let proven = q.is_pixel(index);
                 let named_index = q.any_name(index.root, &names::is_pixel_index_name);
                 let named_extent = c
@@ -691,17 +694,23 @@ impl Q<'_> {
         {
             return None;
         }
-        let split = self.split_into_cell(v).or_else(|| {
+        let here = self
+            .split_into_cell(v)
+            .map(|span| (span, self.cell_hashed(v, m, facts, 0)));
+        let (split, hashed) = here.or_else(|| {
             self.passed_to(v).into_iter().find_map(|(callee, param)| {
-                let g = &m.functions[callee];
                 let q = Q {
-                    f: g,
+                    f: &m.functions[callee],
                     facts: &facts.functions[callee],
                 };
-                let p = (0..g.values.len()).find(|&p| g.values[p].op == Op::Param(param))?;
-                q.split_into_cell(p)
+                let p = q.param_value(param)?;
+                Some((q.split_into_cell(p)?, q.cell_hashed(p, m, facts, 0)))
             })
         })?;
+        // A lattice of procedural noise: where its cells lie, no pixel sees.
+        if hashed {
+            return None;
+        }
         let mut labels = self.labels(index);
         labels.push(Evidence {
             span: f.values[d].span,
@@ -745,6 +754,126 @@ impl Q<'_> {
             }
         }
         out
+    }
+
+    /// `root` reads a parameter to which a caller passes a pixel index over
+    /// an extent of the caller's own that the call does not pass: what the
+    /// index runs over is known, and a name here is no tie to it.
+    fn extent_left_with_callers(
+        &self,
+        fid: FunctionId,
+        root: ValueId,
+        m: &Module,
+        facts: &ModuleFacts,
+    ) -> bool {
+        let mut v = root;
+        let n = loop {
+            match self.op(v) {
+                Op::Use(x) | Op::Cast(x) | Op::Field(x, _) => v = *x,
+                Op::Param(n) => break *n,
+                _ => return false,
+            }
+        };
+        m.functions.iter().zip(&facts.functions).any(|(g, gf)| {
+            g.values.iter().any(|val| match &val.op {
+                Op::Call(Callee::Local(callee), args) if *callee == fid => {
+                    args.get(n).is_some_and(|&a| match &gf.facts[a] {
+                        Fact::Index(i) => i
+                            .extent
+                            .is_some_and(|e| !args.iter().any(|&b| gf.keys[b] == e)),
+                        _ => false,
+                    })
+                }
+                _ => false,
+            })
+        })
+    }
+
+    /// The value of parameter `n`.
+    fn param_value(&self, n: usize) -> Option<ValueId> {
+        (0..self.f.values.len()).find(|&p| self.f.values[p].op == Op::Param(n))
+    }
+
+    /// The whole cell `v` is cut to (`v as i32`, `v.floor() as i32`) is
+    /// hashed, here or in the file's functions it is passed to: mixed by
+    /// bit operations, a wrapping multiply or a multiply by a large
+    /// constant, or fed to a sine. Value noise, not a grid of cells.
+    fn cell_hashed(&self, v: ValueId, m: &Module, facts: &ModuleFacts, depth: usize) -> bool {
+        let mut cells = Vec::new();
+        for r in self.reads_of(v) {
+            for &u in &self.facts.users[r] {
+                let whole = match self.op(u) {
+                    Op::Call(_, args)
+                        if args.first() == Some(&r)
+                            && matches!(self.effect(u), Some(Effect::Floor | Effect::Trunc)) =>
+                    {
+                        u
+                    }
+                    _ => r,
+                };
+                for w in self.reads_of(whole) {
+                    cells.extend(self.facts.users[w].iter().copied().filter(|&c| {
+                        matches!(self.op(c), Op::Cast(_)) && self.f.values[c].ty.is_int()
+                    }));
+                }
+            }
+        }
+        cells.sort_unstable();
+        cells.dedup();
+        cells
+            .into_iter()
+            .any(|c| self.mixed(c, m, facts, depth, &mut Vec::new()))
+    }
+
+    /// An integer derived from `v` reaches a hash (see [`Q::cell_hashed`]).
+    fn mixed(
+        &self,
+        v: ValueId,
+        m: &Module,
+        facts: &ModuleFacts,
+        depth: usize,
+        seen: &mut Vec<ValueId>,
+    ) -> bool {
+        if depth > 3 || seen.len() > 64 || seen.contains(&v) {
+            return false;
+        }
+        seen.push(v);
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Binary(
+                BinOp::BitXor | BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr,
+                ..,
+            ) => true,
+            Op::Binary(BinOp::Mul, a, b) => {
+                let other = if *a == v { *b } else { *a };
+                self.constant(other).is_some_and(|k| k.abs() >= 65536.0)
+                    || self.mixed(u, m, facts, depth, seen)
+            }
+            Op::Binary(BinOp::Add | BinOp::Sub, ..)
+            | Op::Use(_)
+            | Op::Cast(_)
+            | Op::Construct(_)
+            | Op::Field(..) => self.mixed(u, m, facts, depth, seen),
+            Op::Call(Callee::Method(name), args) if args.first() == Some(&v) => {
+                name.starts_with("wrapping_") || self.mixed(u, m, facts, depth, seen)
+            }
+            Op::Call(Callee::Local(callee), args) => {
+                let q = Q {
+                    f: &m.functions[*callee],
+                    facts: &facts.functions[*callee],
+                };
+                args.iter().enumerate().any(|(i, a)| {
+                    *a == v
+                        && q.param_value(i)
+                            .is_some_and(|p| q.mixed(p, m, facts, depth + 1, &mut Vec::new()))
+                })
+            }
+            Op::Call(..) => match self.effect(u) {
+                Some(Effect::Periodic) => true,
+                Some(Effect::VectorNew | Effect::Convert) => self.mixed(u, m, facts, depth, seen),
+                _ => false,
+            },
+            _ => false,
+        })
     }
 
     /// `v` and the reads of it.
