@@ -74,3 +74,21 @@ impl Canvas {
         out
     }
 }
+
+// The half added after the difference: `p - c + 0.5` is `(p + 0.5) - c`.
+fn inside_ellipse_centered(p: Vec2, c: Vec2, r: Vec2) -> bool {
+    let d = (p - c + 0.5) / r;
+    d.x * d.x + d.y * d.y < 1.0
+}
+
+pub fn ellipse_mask(img: &mut image::GrayImage, radii: Vec2) {
+    let (w, h) = img.dimensions();
+    let center = Vec2::new(w as f32, h as f32) / 2.0;
+    for y in 0..h {
+        for x in 0..w {
+            let p = Vec2::new(x as f32, y as f32);
+            let v = if inside_ellipse_centered(p, center, radii) { 255 } else { 0 };
+            img.put_pixel(x, y, image::Luma([v]));
+        }
+    }
+}

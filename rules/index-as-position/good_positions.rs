@@ -65,3 +65,15 @@ pub fn normalized(img: &mut GrayImage) {
         *p = Luma([(u * 255.0) as u8]);
     }
 }
+
+pub fn centered_after_difference(img: &mut GrayImage) {
+    let (w, h) = img.dimensions();
+    let cx = w as f32 / 2.0;
+    for y in 0..h {
+        for x in 0..w {
+            // `x - cx + 0.5` is `(x + 0.5) - cx`: the pixel center.
+            let dx = x as f32 - cx + 0.5;
+            img.put_pixel(x, y, Luma([dx.abs() as u8]));
+        }
+    }
+}

@@ -119,6 +119,9 @@ impl Q<'_> {
         if self.effect(at) != Some(Effect::Distance) && !self.reaches_pixel_use(at) {
             return None;
         }
+        if matches!(self.op(at), Op::Binary(BinOp::Sub, ..)) && self.half_added_after(at) {
+            return None;
+        }
         let name = self.name(index);
         let mut labels = self.labels(index);
         labels.push(Evidence {
@@ -971,6 +974,46 @@ impl Q<'_> {
             })
     }
 
+    /// The difference `v` (index minus center) gets the half right after
+    /// (`x - cx + 0.5`): the pixel's center measured after all.
+    fn half_added_after(&self, v: ValueId) -> bool {
+        self.shifted_after(v, BinOp::Add)
+    }
+
+    /// The reflection `v` (center minus index) loses the half right after
+    /// (`cx - x - 0.5`).
+    fn half_subtracted_after(&self, v: ValueId) -> bool {
+        self.shifted_after(v, BinOp::Sub)
+    }
+
+    fn shifted_after(&self, v: ValueId, by: BinOp) -> bool {
+        let mut reads = vec![v];
+        let mut i = 0;
+        while i < reads.len() && reads.len() < 32 {
+            let x = reads[i];
+            i += 1;
+            for &u in &self.facts.users[x] {
+                match *self.op(u) {
+                    Op::Use(_) => reads.push(u),
+                    Op::Binary(op, a, b) if op == by => {
+                        let other = if a == x {
+                            b
+                        } else if by == BinOp::Sub {
+                            continue;
+                        } else {
+                            a
+                        };
+                        if self.const_value(other) == Some(0.5) {
+                            return true;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        false
+    }
+
     /// `v` reads the method's receiver `self`.
     fn is_self(&self, v: ValueId) -> bool {
         matches!(self.op(crate::analysis::strip_use(self.f, v)), Op::Param(0))
@@ -984,7 +1027,13 @@ impl Q<'_> {
         let param = |v: ValueId, n: usize| matches!(self.op(crate::analysis::strip_use(self.f, v)), Op::Param(k) if *k == n);
         (0..self.f.values.len()).find(|&v| match self.op(v) {
             Op::Binary(BinOp::Sub, a, b) => {
+                let shifted = if param(*a, point) {
+                    self.half_added_after(v)
+                } else {
+                    self.half_subtracted_after(v)
+                };
                 ((param(*a, point) && param(*b, center)) || (param(*a, center) && param(*b, point)))
+                    && !shifted
                     && self.reaches_pixel_use(v)
             }
             Op::Call(_, args) if self.effect(v) == Some(Effect::Distance) && args.len() == 2 => {
