@@ -1173,3 +1173,84 @@ pub fn f(img: &mut image::GrayImage) {
     let called_from_b_only = text.replace("Self::norm(x, width)", "B::norm(x, width)");
     check(&called_from_b_only, &[]);
 }
+
+#[test]
+fn a_helpers_name_only_tie_needs_an_index_without_a_known_extent() {
+    // The caller's index runs over `width`, which the call does not pass:
+    // the helper's `line_width` is tied to it by its name alone.
+    check(
+        "fn phase(x: u32, line_width: f32) -> f32 { x as f32 / line_width }
+pub fn f(img: &mut image::GrayImage, line_width: f32) {
+    let (width, height) = img.dimensions();
+    for y in 0..height {
+        for x in 0..width {
+            img.put_pixel(x, y, image::Luma([phase(x, line_width) as u8]));
+        }
+    }
+}",
+        &[],
+    );
+    // Passed with its extent, the index is normalized by value.
+    check(
+        "fn phase(x: u32, width: u32) -> f32 { x as f32 / width as f32 }
+pub fn f(img: &mut image::GrayImage) {
+    let (width, height) = img.dimensions();
+    for y in 0..height {
+        for x in 0..width {
+            img.put_pixel(x, y, image::Luma([phase(x, width) as u8]));
+        }
+    }
+}",
+        &["1:missing-half-offset"],
+    );
+}
+
+#[test]
+fn the_half_after_the_difference_centers_it_but_not_after_a_distance() {
+    // `x - cx + 0.5` is `(x + 0.5) - cx`.
+    check(
+        "pub fn f(img: &mut image::GrayImage) {
+    let (w, h) = img.dimensions();
+    let cx = w as f32 / 2.0;
+    for y in 0..h {
+        for x in 0..w {
+            let dx = x as f32 - cx + 0.5;
+            img.put_pixel(x, y, image::Luma([dx.abs() as u8]));
+        }
+    }
+}",
+        &[],
+    );
+    // `|p - c| + 0.5` is no distance from the pixel center.
+    check(
+        "pub fn f(img: &mut image::GrayImage) {
+    let (w, h) = img.dimensions();
+    let c = glam::Vec2::new(w as f32 / 2.0, h as f32 / 2.0);
+    for y in 0..h {
+        for x in 0..w {
+            let d = glam::Vec2::new(x as f32, y as f32).distance(c) + 0.5;
+            img.put_pixel(x, y, image::Luma([d as u8]));
+        }
+    }
+}",
+        &["6:index-as-position"],
+    );
+}
+
+#[test]
+fn a_distance_divided_by_a_radius_of_the_extent_stays_a_position() {
+    check(
+        "pub fn f(img: &mut image::GrayImage) {
+    let (w, h) = img.dimensions();
+    let c = glam::Vec2::new(w as f32 / 2.0, h as f32 / 2.0);
+    let max_radius = w.min(h) as f32 / 2.0;
+    for y in 0..h {
+        for x in 0..w {
+            let r = glam::Vec2::new(x as f32, y as f32).distance(c) / max_radius;
+            img.put_pixel(x, y, image::Luma([(255.0 * r) as u8]));
+        }
+    }
+}",
+        &["7:index-as-position"],
+    );
+}

@@ -1511,8 +1511,15 @@ impl Analyzer<'_> {
                 };
                 for &c in coords {
                     out.insert(self.keys[c]);
-                    if let Op::Construct(parts) = self.op(strip_use(self.f, c)) {
-                        out.extend(parts.iter().map(|p| self.keys[*p]));
+                    let c = strip_use(self.f, c);
+                    match self.op(c) {
+                        Op::Construct(parts) => out.extend(parts.iter().map(|p| self.keys[*p])),
+                        Op::Call(Callee::Path(p), parts)
+                            if api::path_effect(p) == Some(Effect::VectorNew) =>
+                        {
+                            out.extend(parts.iter().map(|p| self.keys[*p]))
+                        }
+                        _ => {}
                     }
                 }
             }

@@ -167,6 +167,8 @@ const PATHS: &[(&str, Effect)] = &[
     ("DVec2::new", Effect::VectorNew),
     ("UVec2::new", Effect::VectorNew),
     ("IVec2::new", Effect::VectorNew),
+    ("UVec3::new", Effect::VectorNew),
+    ("IVec3::new", Effect::VectorNew),
     ("Point2::new", Effect::VectorNew),
     ("Vector2::new", Effect::VectorNew),
     ("vec2", Effect::VectorNew),
@@ -285,6 +287,11 @@ const METHODS: &[(&str, Effect)] = &[
     ("put_pixel", Effect::Store),
     ("unsafe_get_pixel", Effect::Load),
     ("unsafe_put_pixel", Effect::Store),
+    // bevy's `Image`: `pixel_bytes_mut(UVec3::new(x, y, 0))`.
+    ("pixel_bytes", Effect::Load),
+    ("pixel_bytes_mut", Effect::Load),
+    ("get_color_at", Effect::Load),
+    ("set_color_at", Effect::Store),
 ];
 
 /// Colour types whose struct literal has a hue field (egui's `Hsva { h, .. }`,

@@ -109,8 +109,10 @@ impl Q<'_> {
         }
         let (index, center) = first?;
         // Divided by an extent somewhere after: a normalized mapping, the
-        // other rule's business. A radius or a zoom keeps it a position.
-        if self.divided_by_extent(at, &centered, 0) {
+        // other rule's business. A radius or a zoom keeps it a position,
+        // and so does a distance, whatever it is divided by (a radial
+        // fade over its largest radius `min(w, h) / 2`).
+        if self.effect(at) != Some(Effect::Distance) && self.divided_by_extent(at, &centered, 0) {
             return None;
         }
         // A position in the image's own space: one laid out about the
