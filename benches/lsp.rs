@@ -1,10 +1,11 @@
 //! Latency of `halfpixel server`: the time from a `didChange` to the
 //! `publishDiagnostics` for that version, on a generated 10,000-line `.rs`
-//! file and a 2,000-line `.wgsl` file, against a baseline measured in the
-//! same run: a bare `halfpixel::lint` of the same text in this process.
+//! file of functions, one of 10,000 lines that is one `impl` block, and a
+//! 2,000-line `.wgsl` file, against a baseline measured in the same run: a
+//! bare `halfpixel::lint` of the same text in this process.
 //!
 //! ```sh
-//! cargo bench --bench lsp            # optional: -- ROUNDS (default 30)
+//! cargo bench --bench lsp            # optional: -- ROUNDS (default 30) NAME...
 //! ```
 //!
 //! The server runs with its default debounce, which is part of what is
@@ -50,6 +51,40 @@ pub fn blend_{i}(a: f32, b: f32, t: f32) -> f32 {{
         ));
         i += 1;
     }
+    s
+}
+
+/// The methods of [`rust_text`]'s blocks, all in one `impl`: the edit falls
+/// inside an item as long as the file.
+fn impl_text(lines: usize) -> String {
+    let mut s = String::from(
+        "use std::f32::consts::PI;\n\npub struct Canvas {\n    width: u32,\n    height: u32,\n    data: Vec<f32>,\n}\n\nimpl Canvas {\n",
+    );
+    let mut i = 0;
+    while s.lines().count() + 1 < lines {
+        let round = if i % 25 == 0 { "round" } else { "floor" };
+        s.push_str(&format!(
+            "    pub fn render_{i}(&self, out: &mut Vec<f32>) {{
+        for y in 0..self.height {{
+            for x in 0..self.width {{
+                let u = (x as f32 + 0.5) / self.width as f32;
+                let v = y as f32 / self.height as f32;
+                out.push((u * PI).sin() * v * 1.0);
+            }}
+        }}
+    }}
+
+    pub fn sample_{i}(&self, s: f32) -> f32 {{
+        let size = self.data.len();
+        let i = (s * size as f32).{round}() as usize;
+        self.data[i.min(size - 1)]
+    }}
+
+"
+        ));
+        i += 1;
+    }
+    s.push_str("}\n");
     s
 }
 
@@ -163,6 +198,11 @@ fn main() {
         .skip(1)
         .find_map(|a| a.parse().ok())
         .unwrap_or(30);
+    // Other arguments select files by name (`-- 20 wgsl`).
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a.parse::<usize>().is_err() && !a.starts_with('-'))
+        .collect();
     let dir = tempfile::tempdir().unwrap();
     let mut c = client::Client::start(env!("CARGO_BIN_EXE_halfpixel"), dir.path());
     let _ = c.initialize(dir.path(), json!({}), Value::Null);
@@ -170,8 +210,12 @@ fn main() {
     println!("halfpixel server: didChange -> publishDiagnostics, {rounds} rounds each, median, p90 (min..max)");
     for (name, language, text) in [
         ("big.rs", Language::Rust, rust_text(10_000)),
+        ("impl.rs", Language::Rust, impl_text(10_000)),
         ("big.wgsl", Language::Wgsl, wgsl_text(2_000)),
     ] {
+        if !only.is_empty() && !only.iter().any(|o| name.contains(o.as_str())) {
+            continue;
+        }
         let path = dir.path().join(name);
         let uri = client::uri(&path);
         let lines = text.lines().count();
