@@ -897,6 +897,11 @@ impl Server {
         doc.changed = Some(now);
         let due = if quiet { now } else { now + self.debounce };
         self.pending.insert(uri.clone(), due);
+        // A shader's own lint reads only the modules it imports, never its
+        // own entry of the library (an include skips the importing file;
+        // importing oneself is a cycle): it starts before the library is
+        // updated for its importers, on the other core.
+        self.dispatch();
         self.shader_changed(&uri);
     }
 

@@ -3,7 +3,8 @@
 //! sequence: edits inside a function, of a helper other functions call (its
 //! summary changes their findings), that add and remove functions and
 //! calls, that move everything after them, that break the parse, and that
-//! add suppressions and `use`s.
+//! add suppressions and `use`s; and for shaders, whose analysis is redone
+//! only for the groups of functions whose text changed.
 
 use halfpixel::frontend::wgsl::ShaderLibrary;
 use halfpixel::incremental::{Incremental, Reuse};
@@ -35,7 +36,10 @@ fn check_sequence(
             let mut inc = Incremental::new();
             let mut counts = Vec::new();
             for (step, text) in texts.iter().enumerate() {
-                let source = SourceFile::new(format!("{name}.rs"), Language::Rust, text.as_str());
+                let source = match name.strip_suffix(".wgsl") {
+                    Some(_) => SourceFile::new(&name, Language::Wgsl, text.as_str()),
+                    None => SourceFile::new(format!("{name}.rs"), Language::Rust, text.as_str()),
+                };
                 let fresh = halfpixel::lint_with(&source, &filter, &library);
                 proc_macro2::extra::invalidate_current_thread_spans();
                 let got = inc.lint(&source, &filter, &library);
@@ -281,4 +285,177 @@ fn random_edits_of_the_corpus_agree() {
             .sum::<usize>();
     }
     assert!(kept > 0);
+}
+
+const SHADER: &str = "@group(0) @binding(0) var src: texture_2d<f32>;
+@group(0) @binding(1) var dst: texture_storage_2d<rgba8unorm, write>;
+
+struct Params {
+    scale: f32,
+}
+
+fn center(i: u32) -> f32 {
+    return f32(i) + 0.5;
+}
+
+fn norm(x: u32, w: u32) -> f32 {
+    return f32(x) / f32(w);
+}
+
+fn tone(c: vec3<f32>, k: f32) -> vec3<f32> {
+    let m = max(c, vec3<f32>(0.0));
+    return m / (m + vec3<f32>(k)) * 1.0;
+}
+
+// halfpixel: allow(missing-half-offset)
+fn quiet(x: u32, w: u32) -> f32 {
+    return f32(x) / f32(w);
+}
+
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let dims = textureDimensions(src);
+    if (gid.x >= dims.x || gid.y >= dims.y) {
+        return;
+    }
+    let u = center(gid.x) / f32(dims.x);
+    let v = f32(gid.y) / f32(dims.y);
+    let c = textureLoad(src, vec2<i32>(gid.xy), 0);
+    textureStore(dst, vec2<i32>(gid.xy), vec4<f32>(tone(c.rgb, 1.0) * u * v, 1.0));
+}
+
+@fragment
+fn frag(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
+    let q = p.xy + 0.5;
+    return vec4<f32>(q, norm(u32(q.x), 8u), 1.0);
+}
+";
+
+#[test]
+fn shader_edits_agree_and_reuse_unchanged_groups() {
+    let mut t = vec![SHADER.to_string()];
+    // Inside one function: the others' findings are kept.
+    step(&mut t, |s| s.replace("* 1.0;", "* 1.25;"));
+    step(&mut t, |s| s.replace("* 1.25;", "* 1.0;"));
+    // The helper loses its half: its caller's finding changes.
+    step(&mut t, |s| s.replace("f32(i) + 0.5", "f32(i)"));
+    step(&mut t, |s| s.replace("f32(i);", "f32(i) + 0.5;"));
+    // Lines added inside a function: everything after it moves.
+    step(&mut t, |s| {
+        s.replace("    let m = max(", "    let z = 1.0;\n\n    let m = max(")
+    });
+    // Between functions, and in a declaration: everything is redone.
+    step(&mut t, |s| format!("\n// moved\n{s}"));
+    step(&mut t, |s| {
+        s.replace("scale: f32", "scale: f32,\n    bias: f32")
+    });
+    // A new call joins two groups, and goes again.
+    step(&mut t, |s| {
+        s.replace(
+            "let v = f32(gid.y) / f32(dims.y);",
+            "let v = norm(gid.y, dims.y);",
+        )
+    });
+    step(&mut t, |s| {
+        s.replace(
+            "let v = norm(gid.y, dims.y);",
+            "let v = f32(gid.y) / f32(dims.y);",
+        )
+    });
+    // A function renamed, removed and put back.
+    step(&mut t, |s| {
+        s.replace("fn tone(", "fn tone2(")
+            .replace("tone(c.rgb", "tone2(c.rgb")
+    });
+    step(&mut t, |s| {
+        s.replace("fn tone2(", "fn tone(")
+            .replace("tone2(c.rgb", "tone(c.rgb")
+    });
+    // The suppressed function's finding stays suppressed when it moves.
+    step(&mut t, |s| {
+        s.replace(
+            "fn quiet(x: u32, w: u32) -> f32 {",
+            "fn quiet(x: u32, w: u32) -> f32 {\n    let unused = 0u;",
+        )
+    });
+    // A parse error, an undefined name (stubbed), then fixed.
+    step(&mut t, |s| {
+        s.replace(
+            "return f32(x) / f32(w);\n}\n\nfn tone",
+            "return f32(x) / f32(w)\n}\n\nfn tone",
+        )
+    });
+    step(&mut t, |s| {
+        s.replace(
+            "return f32(x) / f32(w)\n}\n\nfn tone",
+            "return f32(x) / f32(w);\n}\n\nfn tone",
+        )
+    });
+    step(&mut t, |s| {
+        s.replace(
+            "let c = textureLoad(src",
+            "let c = undefined_fn() + textureLoad(src",
+        )
+    });
+    step(&mut t, |s| {
+        s.replace(
+            "let c = undefined_fn() + textureLoad(src",
+            "let c = textureLoad(src",
+        )
+    });
+    step(&mut t, |s| s.replace("* 1.0;", "* 1.25;"));
+    let counts = check_sequence("shader.wgsl", &t, &RuleFilter::default());
+    assert!(counts[0].0 >= 2, "{counts:?}");
+    // Edits inside one function redo only its group.
+    for i in [1, 2, counts.len() - 1] {
+        let reuse = counts[i].1.expect("analysed by groups");
+        assert_eq!(reuse.linted, 1, "step {i}: {counts:?}");
+        assert!(reuse.kept >= 2, "step {i}: {counts:?}");
+    }
+    // The helper's edit redoes its callers' group only.
+    assert_eq!(counts[3].1.map(|r| r.linted), Some(1), "{counts:?}");
+    // Changes between functions redo everything.
+    assert_eq!(counts[6].1.map(|r| r.kept), Some(0), "{counts:?}");
+    assert_eq!(counts[7].1.map(|r| r.kept), Some(0), "{counts:?}");
+}
+
+#[test]
+fn random_edits_of_the_shader_corpus_agree() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");
+    let mut files: Vec<_> = walkdir::WalkDir::new(root)
+        .into_iter()
+        .filter_map(Result::ok)
+        .map(|e| e.into_path())
+        .filter(|p| p.extension().is_some_and(|e| e == "wgsl"))
+        .filter(|p| !p.to_string_lossy().ends_with(".fixed.wgsl"))
+        .collect();
+    files.sort();
+    assert!(files.len() > 10, "{files:?}");
+    let mut rng = Lcg(11);
+    let mut kept = 0;
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let mut texts = vec![text.clone()];
+        for _ in 0..4 {
+            let lines: Vec<&str> = texts.last().unwrap().lines().collect();
+            let at = rng.next(lines.len());
+            let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            match rng.next(5) {
+                0 => out[at] = out[at].replace("0.5", "0.25").replace("1.0", "2.0"),
+                1 => out.insert(at, String::new()),
+                2 => out[at] = out[at].replace(" + 0.5", ""),
+                3 => out.insert(at, "// halfpixel: allow(missing-half-offset)".to_string()),
+                _ => out[at] = out[at].replace("floor(", "round(").replace("- 1", "- 2"),
+            }
+            texts.push(out.join("\n") + "\n");
+        }
+        let name = f.display().to_string();
+        let counts = check_sequence(&name, &texts, &RuleFilter::default());
+        kept += counts
+            .iter()
+            .filter_map(|c| c.1)
+            .map(|r| r.kept)
+            .sum::<usize>();
+    }
+    assert!(kept > 0, "no group was ever kept");
 }

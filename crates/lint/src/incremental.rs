@@ -39,6 +39,7 @@ pub struct Incremental {
     groups: HashMap<GroupKey, GroupResult>,
     scope: Option<KeptScope>,
     last: Option<Reuse>,
+    shader: Option<KeptShader>,
 }
 
 /// How the last lint went: `None` in [`Incremental::reuse`] when the text
@@ -136,6 +137,10 @@ impl Incremental {
         shaders: &ShaderLibrary,
     ) -> FileReport {
         self.last = None;
+        if source.language == Language::Wgsl {
+            return self.lint_shader(source, filter, shaders);
+        }
+        self.shader = None;
         let report = match self.lint_parts(source, filter) {
             Some(report) => report,
             None => {
@@ -323,6 +328,280 @@ impl Incremental {
             ..Default::default()
         };
         Some(crate::report(source, filter, diagnostics, lowered))
+    }
+}
+
+/// What is kept of a shader's last lint: the text outside its functions
+/// and what naga parsed around it, and each group's findings keyed by its
+/// functions' texts.
+struct KeptShader {
+    skeleton: Skeleton,
+    /// The functions' spans and texts, in order.
+    spans: Vec<Span>,
+    texts: Vec<Rc<str>>,
+    groups: HashMap<Vec<Rc<str>>, Vec<Diagnostic>>,
+}
+
+/// Everything a shader's function lowers against besides its own text:
+/// the text between the functions (declarations, attributes, directives,
+/// comments), the naga context ([`frontend::Lowered::context`]) and the
+/// filter.
+#[derive(PartialEq)]
+struct Skeleton {
+    gaps: Vec<String>,
+    context: String,
+    filter: String,
+}
+
+impl Incremental {
+    /// A shader is parsed, validated and lowered whole (naga reads whole
+    /// modules); the analysis and rules are redone only for the groups of
+    /// functions (joined by calls) whose texts changed, when nothing else
+    /// did: the text between the functions and what naga parsed around the
+    /// file (imported items, stubs). Shaders linted from several
+    /// configurations, or not fully, are analysed whole.
+    fn lint_shader(
+        &mut self,
+        source: &SourceFile,
+        filter: &RuleFilter,
+        shaders: &ShaderLibrary,
+    ) -> FileReport {
+        self.settings = None;
+        self.groups.clear();
+        self.parts.clear();
+        self.scope = None;
+        let lowered = crate::lower(source, shaders);
+        let Some((skeleton, order)) = shader_skeleton(source, filter, &lowered) else {
+            self.shader = None;
+            let diagnostics = crate::diagnose(source, filter, &lowered.model, &lowered.flow);
+            return crate::report(source, filter, diagnostics, lowered);
+        };
+        let text = source.text.as_str();
+        let flow = &lowered.flow;
+        let spans: Vec<Span> = order
+            .iter()
+            .map(|&f| Span::new(flow.functions[f].span.start, flow.functions[f].span.end))
+            .collect();
+        let texts: Vec<Rc<str>> = spans
+            .iter()
+            .map(|s| Rc::from(&text[s.start..s.end]))
+            .collect();
+        let mut kept = match self.shader.take() {
+            Some(k) if k.skeleton == skeleton => Some(k),
+            _ => None,
+        };
+        // Position in `order` of each function of the module.
+        let mut rank = vec![0; flow.functions.len()];
+        for (r, &f) in order.iter().enumerate() {
+            rank[f] = r;
+        }
+        let mut groups = UnionFind::new(order.len());
+        for (f, fun) in flow.functions.iter().enumerate() {
+            if let Some(parent) = fun.parent {
+                groups.union(rank[f], rank[parent]);
+            }
+            for v in &fun.values {
+                if let Op::Call(Callee::Local(callee), _) = &v.op {
+                    groups.union(rank[f], rank[*callee]);
+                }
+            }
+        }
+        let mut members: HashMap<usize, Vec<usize>> = HashMap::new();
+        for r in 0..order.len() {
+            members.entry(groups.find(r)).or_default().push(r);
+        }
+        let mut members: Vec<Vec<usize>> = members.into_values().collect();
+        members.sort();
+        let model_of: HashMap<&str, usize> = lowered
+            .model
+            .functions
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (f.name.as_str(), i))
+            .collect();
+        let moved = kept
+            .as_ref()
+            .map(|k| ShaderRelocation::new(&k.spans, &k.texts, &spans, &texts));
+        let mut diagnostics = Vec::new();
+        let mut kept_groups = HashMap::with_capacity(members.len());
+        let mut reuse = Reuse::default();
+        for group in members {
+            let key: Vec<Rc<str>> = group.iter().map(|&r| texts[r].clone()).collect();
+            let reused = kept
+                .as_mut()
+                .and_then(|k| k.groups.remove(&key))
+                .and_then(|old| {
+                    let moved = moved.as_ref()?;
+                    old.iter()
+                        .map(|d| moved.diagnostic(d))
+                        .collect::<Option<Vec<_>>>()
+                });
+            let found = match reused {
+                Some(found) => {
+                    reuse.kept += 1;
+                    found
+                }
+                None => {
+                    reuse.linted += 1;
+                    let mut model = crate::model::Model::default();
+                    let mut sub = ir::Module::default();
+                    let mut sub_ids = HashMap::new();
+                    for &r in &group {
+                        let f = order[r];
+                        sub_ids.insert(f, sub.functions.len());
+                        sub.functions.push(flow.functions[f].clone());
+                        let name = flow.functions[f].name.as_str();
+                        model
+                            .functions
+                            .push(lowered.model.functions[model_of[name]].clone());
+                    }
+                    for f in &mut sub.functions {
+                        if let Some(parent) = &mut f.parent {
+                            *parent = sub_ids[parent];
+                        }
+                        for v in &mut f.values {
+                            if let Op::Call(Callee::Local(id), _) = &mut v.op {
+                                *id = sub_ids[id];
+                            }
+                        }
+                    }
+                    crate::diagnose(source, filter, &model, &sub)
+                }
+            };
+            diagnostics.extend(found.iter().cloned());
+            kept_groups.insert(key, found);
+        }
+        self.shader = Some(KeptShader {
+            skeleton,
+            spans,
+            texts,
+            groups: kept_groups,
+        });
+        self.last = Some(reuse);
+        crate::report(source, filter, diagnostics, lowered)
+    }
+}
+
+/// The skeleton of a shader linted fully from one configuration, and its
+/// functions (indexes into `lowered.flow`) in text order; `None` when it
+/// must be analysed whole: several configurations, problems, partial or
+/// unvalidated analysis, functions without their own span of the text or
+/// whose model and IR functions do not pair up one to one by name.
+fn shader_skeleton(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    lowered: &frontend::Lowered,
+) -> Option<(Skeleton, Vec<usize>)> {
+    let context = lowered.context.clone()?;
+    if !lowered.analysed
+        || !lowered.problems.is_empty()
+        || lowered.depth != frontend::Depth::Full
+        || lowered.invalid_shaders > 0
+        || lowered.lines.configurations > 1
+    {
+        return None;
+    }
+    let text = source.text.as_str();
+    let flow = &lowered.flow.functions;
+    let mut order: Vec<usize> = (0..flow.len()).collect();
+    order.sort_by_key(|&f| flow[f].span.start);
+    let mut gaps = Vec::with_capacity(order.len() + 1);
+    let mut at = 0;
+    for &f in &order {
+        let s = flow[f].span;
+        if s.start < at || s.end <= s.start || s.end > text.len() {
+            return None;
+        }
+        gaps.push(text.get(at..s.start)?.to_string());
+        at = s.end;
+    }
+    gaps.push(text.get(at..)?.to_string());
+    let mut names: Vec<&str> = flow.iter().map(|f| f.name.as_str()).collect();
+    let mut model: Vec<&str> = lowered
+        .model
+        .functions
+        .iter()
+        .map(|f| f.name.as_str())
+        .collect();
+    names.sort_unstable();
+    model.sort_unstable();
+    let unique = names.windows(2).all(|w| w[0] != w[1]);
+    if !unique || names != model {
+        return None;
+    }
+    let skeleton = Skeleton {
+        gaps,
+        context,
+        filter: format!("{filter:?}"),
+    };
+    Some((skeleton, order))
+}
+
+/// Where the spans of a shader's last lint are in its new text, which has
+/// the same text between its functions (so as many functions): a span in
+/// a gap or in unchanged functions moves with them; one that touches a
+/// changed function has no place.
+struct ShaderRelocation {
+    /// Per function, in order: its old span, its shift, and whether its
+    /// text is unchanged.
+    functions: Vec<(Span, isize, bool)>,
+    /// The shift of the text after the last function.
+    tail: isize,
+}
+
+impl ShaderRelocation {
+    fn new(old: &[Span], old_texts: &[Rc<str>], new: &[Span], new_texts: &[Rc<str>]) -> Self {
+        let functions: Vec<(Span, isize, bool)> = old
+            .iter()
+            .zip(new)
+            .zip(old_texts.iter().zip(new_texts))
+            .map(|((o, n), (a, b))| (*o, n.start as isize - o.start as isize, a == b))
+            .collect();
+        let tail = match (old.last(), new.last()) {
+            (Some(o), Some(n)) => n.end as isize - o.end as isize,
+            _ => 0,
+        };
+        ShaderRelocation { functions, tail }
+    }
+
+    fn span(&self, s: Span) -> Option<Span> {
+        let first = self.functions.partition_point(|(o, _, _)| o.end <= s.start);
+        let mut shift = None;
+        for &(o, d, same) in &self.functions[first..] {
+            if o.start >= s.end.max(s.start + 1) {
+                break;
+            }
+            // The span touches this function.
+            if !same || shift.is_some_and(|x| x != d) {
+                return None;
+            }
+            shift = Some(d);
+        }
+        // In a gap: it moves with the function after it, or with the end.
+        let gap = |i: usize| self.functions.get(i).map_or(self.tail, |f| f.1);
+        let d = match shift {
+            Some(d) => d,
+            None => gap(first),
+        };
+        if gap(first) != d {
+            return None;
+        }
+        let at = |p: usize| (p as isize + d) as usize;
+        Some(Span::new(at(s.start), at(s.end)))
+    }
+
+    fn diagnostic(&self, d: &Diagnostic) -> Option<Diagnostic> {
+        let mut d = d.clone();
+        d.primary.span = self.span(d.primary.span)?;
+        for l in &mut d.secondary {
+            l.span = self.span(l.span)?;
+        }
+        if let Some(fix) = &mut d.fix {
+            for e in &mut fix.edits {
+                e.span = self.span(e.span)?;
+            }
+        }
+        Some(d)
     }
 }
 

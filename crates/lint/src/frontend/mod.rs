@@ -30,6 +30,11 @@ pub struct Lowered {
     pub statements: Vec<Span>,
     /// The same functions in the dataflow IR (see `halfpixel_flow`).
     pub flow: halfpixel_flow::ir::Module,
+    /// A shader lowered from one configuration: what naga parsed besides
+    /// the user's text (the `enable` prefix, the imported items and stubs
+    /// appended), so that the same user text in the same context lowers
+    /// the same way (`incremental.rs`). `None` otherwise.
+    pub context: Option<String>,
 }
 
 /// How much of a file the front end could analyse.

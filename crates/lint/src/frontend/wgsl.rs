@@ -160,6 +160,8 @@ fn attempt(
         match naga::front::wgsl::parse_str(&full) {
             Ok(m) => {
                 let mut l = lower_parsed(&m, &full, prefix.len(), &composed, text);
+                let appended = composed.text.get(composed.limit..).unwrap_or_default();
+                l.context = Some(format!("{prefix}\0{appended}"));
                 let mut repairs = Vec::new();
                 if atomics_as_values {
                     repairs.push("atomics read as plain values".to_string());
@@ -833,6 +835,7 @@ fn cover_branches(
                 *c |= *a.0 && *a.1;
             }
             lowered.lines.configurations += 1;
+            lowered.context = None;
             lowered.invalid_shaders += more.invalid_shaders;
             merge_functions(&mut lowered.model, more.model);
             merge_flow(&mut lowered.flow, more.flow);
