@@ -60,6 +60,8 @@ pub struct FunctionFacts {
     /// The numeric part of each value's fact: its interval and why it can
     /// be negative.
     pub intervals: crate::interval::Intervals,
+    /// What queries ask of the whole function, built on first use.
+    pub(crate) tables: crate::query::Tables,
 }
 
 impl FunctionFacts {
@@ -447,6 +449,7 @@ impl Analyzer<'_> {
             api_extents: self.api_extents,
             pixel_coordinates,
             intervals,
+            tables: Default::default(),
         }
     }
 

@@ -460,6 +460,9 @@ impl Q<'_> {
     fn uncentered_siblings(&self) -> Vec<Finding> {
         let mut out = Vec::new();
         let mut covered = vec![false; self.f.values.len()];
+        // One family at a time: `family` marks `members`.
+        let mut family = vec![false; self.f.values.len()];
+        let mut members: Vec<ValueId> = Vec::new();
         for (v, val) in self.f.values.iter().enumerate() {
             if matches!(val.op, Op::Use(_)) || !val.ty.is_float() || covered[v] {
                 continue;
@@ -467,13 +470,17 @@ impl Q<'_> {
             let Some(index) = self.pixel_position(v) else {
                 continue;
             };
-            let family = self.position_family(v);
-            for (c, &member) in covered.iter_mut().zip(&family) {
-                *c |= member;
+            for m in members.drain(..) {
+                family[m] = false;
             }
-            let sites: Vec<(ValueId, ValueId)> = (0..family.len())
-                .filter(|&m| family[m])
-                .flat_map(|m| self.facts.users[m].iter().map(move |&u| (u, m)))
+            members = self.position_family(v, &mut family);
+            for &m in &members {
+                covered[m] = true;
+            }
+            let family = &family[..];
+            let sites: Vec<(ValueId, ValueId)> = members
+                .iter()
+                .flat_map(|&m| self.facts.users[m].iter().map(move |&u| (u, m)))
                 .filter(|&(u, _)| !family[u])
                 .collect();
             let centered: Vec<ValueId> = sites
@@ -487,7 +494,7 @@ impl Q<'_> {
             // One finding per block: the uses of one branch, together.
             let mut by_block: Vec<BranchUses> = Vec::new();
             for &(u, w) in &sites {
-                if !self.used_as_position(u, w, v, &family) {
+                if !self.used_as_position(u, w, v, family) {
                     continue;
                 }
                 let block = self.f.values[u].block;
@@ -512,7 +519,7 @@ impl Q<'_> {
                 let name = self.name_of(v, 0).unwrap_or_else(|| self.name(&index));
                 let own_span = uses.len() == 1 && matches!(self.op(w), Op::Use(_));
                 let read = w != v && matches!(self.op(w), Op::Use(_) | Op::Field(..));
-                let primary = match self.built_part(w, v, &family) {
+                let primary = match self.built_part(w, v, family) {
                     Some(part) => part,
                     None if read => w,
                     None => u,
@@ -545,10 +552,11 @@ impl Q<'_> {
 
     /// The values that are the pixel position `v` itself: its reads, its
     /// components (`xy.x`), shifts by an integer (`xy.x + f32(i)`, a
-    /// neighbour) and vectors built of these (`vec2(xy.x + f32(i), xy.y)`).
-    fn position_family(&self, v: ValueId) -> Vec<bool> {
-        let mut family = vec![false; self.f.values.len()];
+    /// neighbour) and vectors built of these (`vec2(xy.x + f32(i), xy.y)`),
+    /// marked in `family` (clear on entry) and returned in order.
+    fn position_family(&self, v: ValueId, family: &mut [bool]) -> Vec<ValueId> {
         family[v] = true;
+        let mut members = vec![v];
         let mut stack = vec![v];
         while let Some(m) = stack.pop() {
             for &u in &self.facts.users[m] {
@@ -577,11 +585,13 @@ impl Q<'_> {
                 };
                 if member {
                     family[u] = true;
+                    members.push(u);
                     stack.push(u);
                 }
             }
         }
-        family
+        members.sort_unstable();
+        members
     }
 
     /// `w` reads a component of a vector the branch builds from the

@@ -7,6 +7,8 @@ use crate::api::{self, Effect};
 use crate::facts::{Evidence, Fact, Index, Offset, Pixelness};
 use crate::ir::*;
 use crate::names;
+use std::cell::OnceCell;
+use std::collections::HashSet;
 
 mod corner_aligned_extent;
 mod corner_centered_jitter;
@@ -137,6 +139,17 @@ pub struct Finding {
     pub fix_is_safe: bool,
 }
 
+/// Answers about a whole function that queries ask per candidate, each
+/// built in one pass on first use: a per-candidate scan of the function
+/// makes a query quadratic in its size.
+#[derive(Default)]
+pub(crate) struct Tables {
+    /// [`Q::proven_extent`]'s keys.
+    proven_extents: OnceCell<HashSet<crate::facts::Key>>,
+    /// [`Q::strides_past_extent`]'s extents `E` of a subscript's `(E + 1)`.
+    one_wider: OnceCell<HashSet<ValueId>>,
+}
+
 pub(crate) struct Q<'a> {
     pub(crate) f: &'a Function,
     pub(crate) facts: &'a FunctionFacts,
@@ -224,27 +237,39 @@ impl Q<'_> {
         let Some(d) = divisor else {
             return false;
         };
-        let base = |mut v: ValueId| {
-            for _ in 0..4 {
-                match self.op(v) {
-                    Op::Cast(x) | Op::Field(x, _) | Op::Unary(UnOp::Deref, x) | Op::Use(x) => {
-                        v = *x
-                    }
-                    _ => break,
+        let one_wider = self
+            .facts
+            .tables
+            .one_wider
+            .get_or_init(|| self.one_wider_extents());
+        one_wider.contains(&self.extent_base(d))
+    }
+
+    /// The value under conversions, fields, dereferences and reads.
+    fn extent_base(&self, mut v: ValueId) -> ValueId {
+        for _ in 0..4 {
+            match self.op(v) {
+                Op::Cast(x) | Op::Field(x, _) | Op::Unary(UnOp::Deref, x) | Op::Use(x) => v = *x,
+                _ => break,
+            }
+        }
+        v
+    }
+
+    /// The bases of every `E` in a factor `E + 1` of a product within six
+    /// steps of a subscript, through sums, products and conversions.
+    fn one_wider_extents(&self) -> HashSet<ValueId> {
+        let mut out = HashSet::new();
+        let mut one_wider = |factor: ValueId| {
+            if let Op::Binary(BinOp::Add, e, one) = self.op(factor) {
+                if matches!(self.op(*one), Op::Const(c) if *c == 1.0) {
+                    out.insert(self.extent_base(*e));
                 }
             }
-            v
         };
-        let extent = base(d);
-        let one_wider = |factor: ValueId| match self.op(factor) {
-            Op::Binary(BinOp::Add, e, one) => {
-                matches!(self.op(*one), Op::Const(c) if *c == 1.0) && base(*e) == extent
-            }
-            _ => false,
-        };
-        self.f.values.iter().any(|val| {
+        for val in &self.f.values {
             let Op::Index(_, s) = val.op else {
-                return false;
+                continue;
             };
             let mut stack = vec![(s, 0)];
             while let Some((v, depth)) = stack.pop() {
@@ -253,9 +278,8 @@ impl Q<'_> {
                 }
                 match self.op(v) {
                     Op::Binary(BinOp::Mul, a, b) => {
-                        if one_wider(*a) || one_wider(*b) {
-                            return true;
-                        }
+                        one_wider(*a);
+                        one_wider(*b);
                         stack.extend([(*a, depth + 1), (*b, depth + 1)]);
                     }
                     Op::Binary(BinOp::Add, a, b) => {
@@ -265,8 +289,8 @@ impl Q<'_> {
                     _ => {}
                 }
             }
-            false
-        })
+        }
+        out
     }
 
     /// The value feeds a periodic quantity: an angle (`* 360.0`, `* TAU`,
@@ -681,9 +705,19 @@ impl Q<'_> {
         self.facts.api_extents.contains(&key)
             || self
                 .facts
-                .facts
-                .iter()
-                .any(|f| matches!(f, Fact::Index(i) if i.extent == Some(key) && self.is_pixel(i)))
+                .tables
+                .proven_extents
+                .get_or_init(|| {
+                    self.facts
+                        .facts
+                        .iter()
+                        .filter_map(|f| match f {
+                            Fact::Index(i) if self.is_pixel(i) => i.extent,
+                            _ => None,
+                        })
+                        .collect()
+                })
+                .contains(&key)
     }
 }
 
