@@ -1254,3 +1254,51 @@ fn a_distance_divided_by_a_radius_of_the_extent_stays_a_position() {
         &["7:index-as-position"],
     );
 }
+
+#[test]
+fn a_self_method_resolves_to_its_own_impl_only() {
+    // `Other::pixel` clips, `Canvas::pixel` does not: `self.pixel` in a
+    // `Canvas` method calls `Canvas::pixel`.
+    let text = "pub struct Canvas { data: Vec<u32>, width: i32 }
+pub struct Other { data: Vec<u32>, width: i32 }
+impl Other {
+    fn pixel(&mut self, x: i32, c: u32) {
+        if x >= 0 && x < self.width { self.data[x as usize] = c; }
+    }
+}
+impl Canvas {
+    fn pixel(&mut self, x: i32, c: u32) {
+        self.data[x as usize] = c;
+    }
+    pub fn dot(&mut self, cx: f32, c: u32) {
+        self.pixel(cx as i32, c);
+    }
+}
+impl Other {
+    pub fn dot(&mut self, cx: f32, c: u32) {
+        self.pixel(cx as i32, c);
+    }
+}";
+    check(text, &["18:truncating-coordinate-cast"]);
+}
+
+#[test]
+fn a_helper_truncates_only_its_own_parameter() {
+    let text = "pub struct Canvas { data: Vec<u32>, width: i32 }
+impl Canvas {
+    fn pixel(&mut self, x: i32, c: u32) {
+        if x >= 0 && x < self.width { self.data[x as usize] = c; }
+    }
+    pub fn line(&mut self, y: f64, c: u32) {
+        fn shifted(x: f64) -> i32 {
+            (x + 1.0) as i32
+        }
+        fn ipart(x: f64) -> i32 {
+            x.trunc() as i32
+        }
+        self.pixel(shifted(y), c);
+        self.pixel(ipart(y), c);
+    }
+}";
+    check(text, &["14:truncating-coordinate-cast"]);
+}

@@ -381,6 +381,29 @@ pub fn type_named(name: &str) -> Ty {
     }
 }
 
+/// Methods and functions that draw an image at a signed pixel position,
+/// with the arguments that are the position (the receiver is argument 0):
+/// the image may lie left of or above the canvas, so the position is meant
+/// to go below zero (tiny-skia's `draw_pixmap(x, y, …)`, image's
+/// `imageops::overlay(bottom, top, x, y)`).
+const SIGNED_POSITION_METHODS: &[(&str, &[usize])] = &[("draw_pixmap", &[1, 2])];
+const SIGNED_POSITION_PATHS: &[(&str, &[usize])] = &[
+    ("imageops::overlay", &[2, 3]),
+    ("imageops::replace", &[2, 3]),
+];
+
+/// The arguments of a call of `callee` that are a signed drawing position.
+pub fn signed_position_args(callee: &crate::ir::Callee) -> &'static [usize] {
+    let found = match callee {
+        crate::ir::Callee::Method(m) => SIGNED_POSITION_METHODS.iter().find(|(n, _)| n == m),
+        crate::ir::Callee::Path(p) => SIGNED_POSITION_PATHS
+            .iter()
+            .find(|(n, _)| path_matches(p, n)),
+        _ => None,
+    };
+    found.map_or(&[], |(_, args)| args)
+}
+
 /// Fields that hold a size by a library's layout, read at these
 /// components: Bevy's `View.viewport` is `(x, y, width, height)`.
 const EXTENT_FIELDS: &[(&str, &str)] = &[("viewport", "zw"), ("viewport", "z"), ("viewport", "w")];

@@ -314,10 +314,23 @@ pub struct Function {
     pub blocks: Vec<Block>,
     /// Closures: the enclosing function.
     pub parent: Option<FunctionId>,
+    /// Calls `self.m(…)` that the front end resolved to a function of the
+    /// file, by call value, in order. The call stays a
+    /// [`Callee::Method`] (the API table still reads its name); only
+    /// queries that ask about the callee's parameters follow it.
+    pub self_methods: Vec<(ValueId, FunctionId)>,
 }
 
 impl Function {
     pub const ENTRY: BlockId = 0;
+
+    /// The function of the file a `self.m(…)` call `v` calls, if known.
+    pub fn self_method(&self, v: ValueId) -> Option<FunctionId> {
+        self.self_methods
+            .binary_search_by_key(&v, |(c, _)| *c)
+            .ok()
+            .map(|i| self.self_methods[i].1)
+    }
 
     pub fn value(&self, v: ValueId) -> &Value {
         &self.values[v]

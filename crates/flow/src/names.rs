@@ -195,6 +195,25 @@ pub fn is_world_position_name(name: &str) -> bool {
     worldish && !screenish
 }
 
+/// `dx`, `shadow_offset`, `shift_y`: named like an offset, which points
+/// either way; not a size or a count.
+pub fn is_offset_name(name: &str) -> bool {
+    let ws = words(&name.replace(['.', ':'], "_"));
+    let offsetish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "dx" | "dy" | "offset" | "shift" | "delta" | "displacement"
+        )
+    });
+    let sizeish = ws.iter().any(|w| {
+        matches!(
+            w.as_str(),
+            "size" | "width" | "height" | "len" | "length" | "count" | "index" | "idx"
+        )
+    });
+    offsetish && !sizeish
+}
+
 /// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
 /// box, not a position.
 pub fn is_span_pair(hi: &str, lo: &str) -> bool {

@@ -34,6 +34,7 @@ impl Builder {
                 values: Vec::new(),
                 blocks: Vec::new(),
                 parent: None,
+                self_methods: Vec::new(),
             },
             current: HashMap::new(),
             sealed: Vec::new(),
@@ -48,6 +49,12 @@ impl Builder {
 
     pub fn function(&self) -> &Function {
         &self.f
+    }
+
+    /// The `self.m(…)` call `call` calls the file's function `target`.
+    pub fn resolve_self_method(&mut self, call: ValueId, target: FunctionId) {
+        self.f.self_methods.push((call, target));
+        self.f.self_methods.sort_unstable();
     }
 
     pub fn set_parent(&mut self, parent: FunctionId) {

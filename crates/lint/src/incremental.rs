@@ -665,6 +665,9 @@ fn lint_group(
                 *id = *sub_ids.get(id)?;
             }
         }
+        for (_, id) in &mut f.self_methods {
+            *id = *sub_ids.get(id)?;
+        }
     }
     let diagnostics = crate::diagnose(source, filter, &model, &flow);
     Some((diagnostics, statements))

@@ -17,14 +17,28 @@ const NOTE: &str = "cell `i` covers `[i, i + 1)`: -0.25 lies in cell -1 but trun
 /// `rem_euclid`, `& mask`) or read from a texture.
 pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
     let mut out = Vec::new();
+    let callees = Callees {
+        m,
+        facts,
+        clipped: Default::default(),
+        truncating: Default::default(),
+    };
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
         // Built once per function, on the first cast that needs it.
         let zero_tested = std::cell::OnceCell::new();
         // The casts no other form reports, by the key of what they truncate.
         let mut unreported: Vec<(Key, ValueId, ValueId)> = Vec::new();
+        // Calls of helpers that truncate their argument (`ipart(y)`).
+        let mut helper_calls: Vec<(ValueId, ValueId, FunctionId)> = Vec::new();
         for block in &f.blocks {
             for &v in &block.values {
+                if let Op::Call(Callee::Local(h), args) = &f.values[v].op {
+                    if let (Some(&a), true) = (args.first(), callees.truncates(*h).is_some()) {
+                        helper_calls.push((v, a, *h));
+                    }
+                    continue;
+                }
                 let operand = match &f.values[v].op {
                     Op::Cast(x) => *x,
                     Op::Call(Callee::Method(_), args) if q.effect(v) == Some(Effect::Convert) => {
@@ -50,9 +64,126 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
                 }
             }
         }
+        let (clipped, reported) = q.clipped(&callees, &unreported, &helper_calls);
+        out.extend(clipped);
+        unreported.retain(|(_, v, _)| !reported.contains(v));
         out.extend(q.splits(&unreported));
     }
     out
+}
+
+/// What the module's functions do with their parameters, asked of the
+/// callees of truncated values, each once.
+struct Callees<'a> {
+    m: &'a Module,
+    facts: &'a ModuleFacts,
+    /// Per function, per parameter: the test against zero of a parameter
+    /// the function clips as a pixel coordinate.
+    clipped: std::cell::RefCell<std::collections::HashMap<FunctionId, Vec<Option<Span>>>>,
+    /// Per function: the conversion by which it returns its one float
+    /// parameter truncated to a signed integer.
+    truncating: std::cell::RefCell<std::collections::HashMap<FunctionId, Option<Span>>>,
+}
+
+impl Callees<'_> {
+    /// `fn ipart(x: f64) -> i32 { x.trunc() as i32 }`: the helper returns
+    /// its float parameter truncated to a signed integer.
+    fn truncates(&self, g: FunctionId) -> Option<Span> {
+        if let Some(found) = self.truncating.borrow().get(&g) {
+            return *found;
+        }
+        let found = self.truncation_returned(g);
+        self.truncating.borrow_mut().insert(g, found);
+        found
+    }
+
+    fn truncation_returned(&self, g: FunctionId) -> Option<Span> {
+        let f = self.m.functions.get(g)?;
+        let ff = self.facts.functions.get(g)?;
+        if f.params.len() != 1 || !f.params[0].ty.is_float() {
+            return None;
+        }
+        let q = Q { f, facts: ff };
+        let mut cast = None;
+        for b in &f.blocks {
+            let Terminator::Return(r) = b.terminator else {
+                continue;
+            };
+            let r = strip_use(f, r?);
+            if f.values[r].ty.scalar != (Scalar::Int { signed: true }) {
+                return None;
+            }
+            let operand = match q.op(r) {
+                Op::Cast(x) => *x,
+                Op::Call(Callee::Method(_), args) if q.effect(r) == Some(Effect::Convert) => {
+                    *args.first()?
+                }
+                _ => return None,
+            };
+            let truncated = strip_use(f, q.through_trunc(operand));
+            if !matches!(q.op(truncated), Op::Param(0)) {
+                return None;
+            }
+            cast = Some(f.values[r].span);
+        }
+        cast
+    }
+
+    /// The zero test of parameter `n` of `g`, when `g` clips it as a pixel
+    /// coordinate: a signed integer tested against zero and against a
+    /// bound that is not a constant, then used as a subscript or a pixel
+    /// read or write (`if x >= 0 && x < w { data[(y * w + x) as usize] }`).
+    fn clips(&self, g: FunctionId, n: usize) -> Option<Span> {
+        if let Some(params) = self.clipped.borrow().get(&g) {
+            return params.get(n).copied().flatten();
+        }
+        let params = self.clipped_params(g);
+        let found = params.get(n).copied().flatten();
+        self.clipped.borrow_mut().insert(g, params);
+        found
+    }
+
+    fn clipped_params(&self, g: FunctionId) -> Vec<Option<Span>> {
+        let (Some(f), Some(ff)) = (self.m.functions.get(g), self.facts.functions.get(g)) else {
+            return Vec::new();
+        };
+        let q = Q { f, facts: ff };
+        let mut out = vec![None; f.params.len()];
+        for (v, val) in f.values.iter().enumerate() {
+            let Op::Param(n) = val.op else {
+                continue;
+            };
+            if f.params[n].ty.scalar != (Scalar::Int { signed: true }) || out[n].is_some() {
+                continue;
+            }
+            let key = ff.keys[v];
+            let mut zero = None;
+            let mut bounded = false;
+            for t in &f.values {
+                let Op::Binary(op, l, r) = t.op else {
+                    continue;
+                };
+                let (op, other) = if ff.keys[l] == key {
+                    (op, r)
+                } else if ff.keys[r] == key {
+                    (op.swapped(), l)
+                } else {
+                    continue;
+                };
+                match (op, q.constant(other)) {
+                    (BinOp::Ge | BinOp::Gt | BinOp::Lt, Some(0.0)) => {
+                        zero.get_or_insert(t.span);
+                    }
+                    (BinOp::Lt | BinOp::Le, None) => bounded = true,
+                    _ => {}
+                }
+            }
+            if bounded && q.coordinate_use(v, 0).is_some() {
+                out[n] = zero;
+            }
+        }
+        out
+    }
 }
 
 impl Q<'_> {
@@ -93,6 +224,12 @@ impl Q<'_> {
             _ => None,
         };
         if let Some(found) = self.offset_tested(v, operand, zero_tested, &plan, how) {
+            return Some(found);
+        }
+        if let Some(found) = self.drawn_at(v, operand, value, &interval, &plan, how) {
+            return Some(found);
+        }
+        if let Some(found) = self.rounded_by_truncation(v, operand, value) {
             return Some(found);
         }
         // No evidence, but a texture read or a wrap of a value named like a
@@ -139,6 +276,326 @@ impl Q<'_> {
             notes: vec![NOTE.to_string()],
             fix: self.floor_fix(v, operand, plan),
             fix_is_safe: !named_world,
+        })
+    }
+
+    /// `self.pixel(x as i32, y as i32, c)` or `plot(ipart(y), x)` where the
+    /// callee tests the coordinate against zero and its extent before it
+    /// writes the pixel: the callee expects negative coordinates, and
+    /// truncation draws -0.5 on pixel 0 instead of clipping it. The calls
+    /// of one helper are one finding; a cast summed with a term that
+    /// can go negative itself (`x as i32 + dx`) says nothing of the cast.
+    /// Returns the findings and the casts they report.
+    fn clipped(
+        &self,
+        callees: &Callees,
+        casts: &[(Key, ValueId, ValueId)],
+        helper_calls: &[(ValueId, ValueId, FunctionId)],
+    ) -> (Vec<Finding>, HashSet<ValueId>) {
+        let f = self.f;
+        let mut out = Vec::new();
+        let mut reported = HashSet::new();
+        let candidates = casts
+            .iter()
+            .map(|&(_, v, o)| (v, o, None))
+            .chain(helper_calls.iter().map(|&(v, a, h)| (v, a, Some(h))));
+        // Calls of one helper: one finding, the bug is the helper's.
+        let mut groups: Vec<(FunctionId, Vec<ValueId>, usize)> = Vec::new();
+        for (v, operand, helper) in candidates {
+            let value = match helper {
+                Some(_) => operand,
+                None => self.through_trunc(operand),
+            };
+            if !f.values[operand].ty.is_float()
+                || f.values[v].ty.width > 1
+                || self.integral(value, 0)
+                || self.seeded_unsigned(value)
+            {
+                continue;
+            }
+            let interval = self.facts.interval_at(value, f.values[v].block);
+            if interval.non_negative() || self.scaled_non_negative(value) {
+                continue;
+            }
+            let Some((call, arg, test, param)) = self.clipped_use(callees, v, 0) else {
+                continue;
+            };
+            if let Some(g) = groups.iter_mut().find(|g| Some(g.0) == helper) {
+                g.1.push(v);
+                continue;
+            }
+            let how = match helper {
+                Some(h) => format!(
+                    "`{}` truncates its argument toward zero: -0.5 becomes 0, not -1",
+                    callees.m.functions[h].name
+                ),
+                None if value != operand => {
+                    "`trunc` rounds toward zero: -0.5 becomes 0, not -1".to_string()
+                }
+                None => "the conversion truncates toward zero: -0.5 becomes 0, not -1".to_string(),
+            };
+            let callee = match self.op(call) {
+                Op::Call(Callee::Method(m), _) => m.clone(),
+                _ => callees.m.functions[self.local_callee(call).unwrap_or(0)]
+                    .name
+                    .clone(),
+            };
+            let mut labels = Vec::new();
+            if let Some(h) = helper.and_then(|h| callees.truncates(h)) {
+                labels.push(Evidence {
+                    span: h,
+                    message: "the helper truncates here".to_string(),
+                });
+            }
+            labels.push(Evidence {
+                span: f.values[arg].span,
+                message: format!("passed to `{callee}` as `{param}`"),
+            });
+            labels.push(Evidence {
+                span: test,
+                message: format!(
+                    "`{{text}}`: `{callee}` clips `{param}` below zero, so it expects negatives"
+                ),
+            });
+            labels.extend(interval.negative().cloned());
+            let plan = if value != operand {
+                FixPlan::TruncToFloor {
+                    call: f.values[strip_use(f, operand)].span,
+                    arg: f.values[value].span,
+                }
+            } else {
+                FixPlan::Floor {
+                    operand: f.values[operand].span,
+                }
+            };
+            reported.insert(v);
+            let finding = Finding {
+                rule: "truncating-coordinate-cast",
+                message:
+                    "`{primary}` truncates a coordinate the callee clips below zero toward zero instead of flooring it"
+                        .to_string(),
+                primary: f.values[v].span,
+                primary_label: how,
+                labels,
+                notes: vec![NOTE.to_string()],
+                // The helper's truncation is outside the call: its fix is
+                // the helper's, with whatever splits the same value.
+                fix: match helper {
+                    Some(_) => None,
+                    None => self.floor_fix(v, operand, plan),
+                },
+                fix_is_safe: true,
+            };
+            if let Some(h) = helper {
+                groups.push((h, Vec::new(), out.len()));
+            }
+            out.push(finding);
+        }
+        for (_, others, at) in groups {
+            out[at].labels.extend(others.into_iter().map(|c| Evidence {
+                span: f.values[c].span,
+                message: "truncated here too".to_string(),
+            }));
+        }
+        (out, reported)
+    }
+
+    /// `col as f32 * scale`: a non-negative value times (or over) a
+    /// factor nothing says is negative. Factors are positive as a rule,
+    /// so the product is no evidence of a negative coordinate.
+    fn scaled_non_negative(&self, value: ValueId) -> bool {
+        let Op::Binary(BinOp::Mul | BinOp::Div, a, b) = self.op(strip_use(self.f, value)) else {
+            return false;
+        };
+        let block = self.f.values[value].block;
+        let at = |x: ValueId| self.facts.interval_at(x, block);
+        let (ia, ib) = (at(*a), at(*b));
+        let weak = |i: &crate::interval::Interval| {
+            i.negative().is_none_or(crate::interval::from_parameter)
+        };
+        (ia.non_negative() && weak(&ib)) || (ib.non_negative() && weak(&ia))
+    }
+
+    fn local_callee(&self, call: ValueId) -> Option<FunctionId> {
+        match self.op(call) {
+            Op::Call(Callee::Local(g), _) => Some(*g),
+            Op::Call(Callee::Method(_), _) => self.f.self_method(call),
+            _ => None,
+        }
+    }
+
+    /// The call where `v` (or `v + 1`) is an argument its callee clips, the
+    /// argument, the callee's zero test and the parameter's name.
+    fn clipped_use(
+        &self,
+        callees: &Callees,
+        v: ValueId,
+        depth: usize,
+    ) -> Option<(ValueId, ValueId, Span, String)> {
+        if depth > 4 {
+            return None;
+        }
+        self.facts.users[v].iter().find_map(|&u| match self.op(u) {
+            Op::Use(_) => self.clipped_use(callees, u, depth + 1),
+            Op::Binary(BinOp::Add | BinOp::Sub, a, b)
+                if self.constant(if *a == v { *b } else { *a }).is_some() =>
+            {
+                self.clipped_use(callees, u, depth + 1)
+            }
+            Op::Call(_, args) => {
+                let g = self.local_callee(u)?;
+                let n = args.iter().position(|a| *a == v)?;
+                let callee = callees.m.functions.get(g)?;
+                if matches!(self.op(u), Op::Call(Callee::Method(_), _))
+                    && callee.params.first().is_none_or(|p| p.name != "self")
+                {
+                    return None;
+                }
+                let test = callees.clips(g, n)?;
+                Some((u, v, test, callee.params.get(n)?.name.clone()))
+            }
+            _ => None,
+        })
+    }
+
+    /// `canvas.draw_pixmap(dx as i32, dy as i32, …)`: the integer is the
+    /// position of an API that draws an image partly off the canvas, so
+    /// its callers mean it to go below zero. The float must be negative by
+    /// the code (a difference, a negation…), or named like an offset, a
+    /// prior only, which gets no safe fix; a size or a margin is neither.
+    fn drawn_at(
+        &self,
+        v: ValueId,
+        operand: ValueId,
+        value: ValueId,
+        interval: &crate::interval::Interval,
+        plan: &FixPlan,
+        how: &str,
+    ) -> Option<Finding> {
+        let f = self.f;
+        if !f.values[operand].ty.is_float() || f.values[v].ty.width > 1 {
+            return None;
+        }
+        if self.scaled_non_negative(value) {
+            return None;
+        }
+        let (call, at) = self.signed_position_use(v, 0)?;
+        let negative = interval
+            .negative()
+            .filter(|e| !crate::interval::from_parameter(e))
+            .cloned();
+        let named = negative.is_none() && self.named_like(value, names::is_offset_name);
+        let negative = match negative {
+            Some(e) => e,
+            None if named => Evidence {
+                span: f.values[value].span,
+                message: "`{text}` is named like an offset, which can be negative".to_string(),
+            },
+            None => return None,
+        };
+        let callee = match self.op(call) {
+            Op::Call(Callee::Method(m), _) => m.clone(),
+            Op::Call(Callee::Path(p), _) => p.rsplit("::").next().unwrap_or(p).to_string(),
+            _ => return None,
+        };
+        let mut labels = vec![negative];
+        if at != v {
+            labels.push(Evidence {
+                span: f.values[at].span,
+                message: format!("the position `{callee}` draws at"),
+            });
+        }
+        Some(Finding {
+            rule: "truncating-coordinate-cast",
+            message: format!(
+                "`{{primary}}` truncates a `{callee}` position that can be negative toward zero instead of flooring it"
+            ),
+            primary: f.values[v].span,
+            primary_label: how.to_string(),
+            labels,
+            notes: vec![
+                format!("`{callee}` draws left of or above the canvas at negative positions; an offset of -0.5 truncates to 0 like +0.5, so the image moves toward the origin from both sides, while `floor` moves it the same way everywhere"),
+            ],
+            fix: self.floor_fix(v, operand, plan.clone()),
+            fix_is_safe: !named,
+        })
+    }
+
+    /// The call `v` (or a sum of it: `x as i32 + left`) is a signed
+    /// drawing position of, and the argument.
+    fn signed_position_use(&self, v: ValueId, depth: usize) -> Option<(ValueId, ValueId)> {
+        if depth > 4 {
+            return None;
+        }
+        self.facts.users[v].iter().find_map(|&u| match self.op(u) {
+            Op::Use(_) | Op::Binary(BinOp::Add | BinOp::Sub, ..) => {
+                self.signed_position_use(u, depth + 1)
+            }
+            Op::Call(callee, args) => {
+                let at = args.iter().position(|a| *a == v)?;
+                crate::api::signed_position_args(callee)
+                    .contains(&at)
+                    .then_some((u, v))
+            }
+            _ => None,
+        })
+    }
+
+    /// `(position * scale + 0.5).as_ivec3()`: round half up by truncation,
+    /// which is right only above -0.5; a position named like one in an
+    /// unbounded space goes below (`-0.7 + 0.5` truncates to 0, not -1).
+    /// The name is the only reason, so the fix (floor the sum) is unsafe.
+    fn rounded_by_truncation(
+        &self,
+        v: ValueId,
+        operand: ValueId,
+        value: ValueId,
+    ) -> Option<Finding> {
+        let f = self.f;
+        if value != operand {
+            return None;
+        }
+        let Op::Binary(BinOp::Add, a, b) = self.op(strip_use(f, value)) else {
+            return None;
+        };
+        let (a, b) = (*a, *b);
+        let position = match (self.constant(a), self.constant(b)) {
+            (None, Some(0.5)) => a,
+            (Some(0.5), None) => b,
+            _ => return None,
+        };
+        if !f.values[position].ty.is_float() && !f.values[operand].ty.is_float() {
+            return None;
+        }
+        let interval = self.facts.interval_at(position, f.values[v].block);
+        if interval.non_negative()
+            || self.integral(position, 0)
+            || self.clamped_at_zero(v, 0)
+            || !self.named_like(position, names::is_world_position_name)
+        {
+            return None;
+        }
+        Some(Finding {
+            rule: "truncating-coordinate-cast",
+            message: "`{primary}` rounds a position that can be negative by adding 0.5 and truncating toward zero".to_string(),
+            primary: f.values[v].span,
+            primary_label: "`+ 0.5` then truncation rounds half up only above -0.5: -0.7 becomes 0, not -1".to_string(),
+            labels: vec![interval.negative().cloned().unwrap_or_else(|| Evidence {
+                span: f.values[position].span,
+                message: "`{text}` is named like a world position, which can be negative"
+                    .to_string(),
+            })],
+            notes: vec![
+                "truncation moves every negative value toward zero, so the cell around 0 gets 1.5 cells of space; `floor` the sum, or round it".to_string(),
+            ],
+            fix: self.floor_fix(
+                v,
+                operand,
+                FixPlan::Floor {
+                    operand: f.values[operand].span,
+                },
+            ),
+            fix_is_safe: false,
         })
     }
 

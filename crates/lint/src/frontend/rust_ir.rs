@@ -1114,7 +1114,28 @@ impl Lowerer<'_> {
             return self.field(recv, &name, span);
         }
         let ty = halfpixel_flow::api::method_type(&name, recv_ty, turbofish);
-        self.push(Op::Call(Callee::Method(name), args), ty, span)
+        let target = self.self_method(&m.receiver, &name);
+        let call = self.push(Op::Call(Callee::Method(name), args), ty, span);
+        if let Some(target) = target {
+            self.b.resolve_self_method(call, target);
+        }
+        call
+    }
+
+    /// `self.m(…)` of a method of the file: the inherent `impl`'s `T::m`,
+    /// or in a trait or trait `impl`, a default method `m` (the lookup is
+    /// recorded, so the incremental lint groups the caller with it).
+    fn self_method(&self, receiver: &syn::Expr, name: &str) -> Option<usize> {
+        let syn::Expr::Path(p) = receiver else {
+            return None;
+        };
+        if !p.path.is_ident("self") || halfpixel_flow::api::method_effect(name).is_some() {
+            return None;
+        }
+        match &self.owner {
+            Some(t) => self.scope.local_fn(&format!("{t}::{name}")),
+            None => self.scope.local_fn(name),
+        }
     }
 
     fn closure(&mut self, c: &syn::ExprClosure) -> ValueId {
