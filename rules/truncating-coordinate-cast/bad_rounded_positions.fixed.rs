@@ -1,6 +1,6 @@
 // Positions in an unbounded space rounded by `+ 0.5` then truncation:
 // right above -0.5 only; below it rounds toward zero (-0.7 + 0.5 = -0.2,
-// truncated to 0, not -1), so the cell at the origin gets 1.5 cells.
+// truncated to 0, not -1), so 0 takes all of (-1.5, 0.5), twice its share.
 use glam::{IVec3, Vec3};
 
 pub fn quantize(vertices: &[[f32; 3]], factor: f32) -> Vec<IVec3> {

@@ -586,7 +586,7 @@ impl Q<'_> {
                     .to_string(),
             })],
             notes: vec![
-                "truncation moves every negative value toward zero, so the cell around 0 gets 1.5 cells of space; `floor` the sum, or round it".to_string(),
+                "truncation moves every negative value toward zero, so 0 takes everything in (-1.5, 0.5), twice its share; `floor` the sum, or round it".to_string(),
             ],
             fix: self.floor_fix(
                 v,
