@@ -131,20 +131,20 @@ pub fn lint_with(
 }
 
 /// The findings of the enabled rules on `model` and `flow` (a file's, or
-/// functions of it that call only each other), configured names' safe
-/// fixes made unsafe; unsorted, suppressions not applied.
+/// functions of it that call only each other); unsorted, suppressions not
+/// applied. Configured names reach the queries through
+/// [`rules::Context::names`], which never make a safe fix of them.
 pub(crate) fn diagnose(
     source: &SourceFile,
     filter: &RuleFilter,
     model: &model::Model,
     flow: &halfpixel_flow::ir::Module,
 ) -> Vec<Diagnostic> {
-    let hints = model::evidence::Hints::new(filter.names.clone());
     let facts = halfpixel_flow::analysis::analyze(flow);
     let ctx = rules::Context {
         source,
         model,
-        hints: &hints,
+        names: &filter.names,
         flow,
         facts: &facts,
     };
@@ -152,12 +152,6 @@ pub(crate) fn diagnose(
     for rule in rules::all() {
         if filter.enabled(rule.id) {
             (rule.check)(&ctx, &mut diagnostics);
-        }
-    }
-    let hinted = hints.take_used();
-    if !hinted.is_empty() {
-        for d in &mut diagnostics {
-            unsafe_if_hinted(d, &hinted);
         }
     }
     diagnostics
@@ -193,28 +187,6 @@ pub(crate) fn report(
         analysed: lowered.analysed,
         depth: lowered.depth,
         lines: lowered.lines,
-    }
-}
-
-/// A configured name is a weak hint, never the sole reason for a safe fix:
-/// a finding whose labels cover something a configured name classified
-/// gets its safe fix made unsafe.
-fn unsafe_if_hinted(d: &mut Diagnostic, hinted: &[Span]) {
-    let Some(fix) = &mut d.fix else { return };
-    if fix.applicability != diagnostic::Applicability::Safe {
-        return;
-    }
-    let overlaps = |s: Span| hinted.iter().any(|h| h.start < s.end && s.start < h.end);
-    if std::iter::once(&d.primary)
-        .chain(&d.secondary)
-        .any(|l| overlaps(l.span))
-        || fix.edits.iter().any(|e| overlaps(e.span))
-    {
-        fix.applicability = diagnostic::Applicability::Unsafe;
-        d.notes.push(
-            "the fix is unsafe: the evidence rests on a name from the configuration's [names]"
-                .into(),
-        );
     }
 }
 

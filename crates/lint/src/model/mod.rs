@@ -6,8 +6,6 @@
 //! bindings (parameters, `let`s, loop variables, shader builtins) that
 //! expressions refer to. Rules never see syn or naga types.
 
-pub mod evidence;
-
 use crate::source::{Language, Span};
 
 pub type ExprId = usize;

@@ -10,7 +10,7 @@ pub const RULE: Rule = Rule {
 };
 
 fn check(ctx: &Context, out: &mut Vec<Diagnostic>) {
-    let names = &ctx.hints.names;
+    let names = ctx.names;
     let configured = halfpixel_flow::names::Configured {
         extents: names.extents.clone(),
         pixel_indices: names.pixel_indices.clone(),

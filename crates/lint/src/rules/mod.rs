@@ -24,18 +24,13 @@ pub struct Context<'a> {
     pub source: &'a SourceFile,
     pub model: &'a Model,
     /// The project's configured names for extents and pixel indices.
-    pub hints: &'a crate::model::evidence::Hints,
+    pub names: &'a crate::NameHints,
     /// The file in the dataflow IR, and what the analysis says of it.
     pub flow: &'a halfpixel_flow::ir::Module,
     pub facts: &'a halfpixel_flow::analysis::ModuleFacts,
 }
 
 impl<'a> Context<'a> {
-    /// The evidence questions about `f`, with the configured names.
-    pub fn analysis(&self, f: &'a Function) -> crate::model::evidence::Analysis<'a> {
-        crate::model::evidence::Analysis::with_hints(f, self.source, self.hints)
-    }
-
     pub fn functions(&self) -> impl Iterator<Item = &'a Function> {
         self.model.functions.iter()
     }
