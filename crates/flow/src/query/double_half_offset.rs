@@ -37,7 +37,10 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                     },
                 };
                 let twins = twins.get_or_insert_with(|| q.minus_half_keys());
-                if twins.contains(&ff.keys[strip_use(f, base)]) || q.gathers_at(v, 0) {
+                if twins.contains(&ff.keys[strip_use(f, base)])
+                    || q.gathers_at(v, 0)
+                    || q.on_one_branch(v, base)
+                {
                     continue;
                 }
                 out.push(q.double_half_finding(v, base, half, evidence, on_base));
@@ -149,8 +152,37 @@ impl Q<'_> {
         }
     }
 
-    /// An integer converted to float (an index or any other integer: the
-    /// `+ 0.5` after it is the center convention whatever it counts).
+    /// A hex or brick stagger: `if odd { c + 0.5 } else { c }` (or
+    /// `c += 0.5` on one branch) shifts half the rows by half a cell; the
+    /// join merges the sum with the unshifted value, so no value gets the
+    /// offset twice.
+    fn on_one_branch(&self, add: ValueId, base: ValueId) -> bool {
+        let base = strip_use(self.f, base);
+        let mut frontier = vec![add];
+        for _ in 0..4 {
+            let mut next = Vec::new();
+            for v in frontier {
+                for &u in &self.facts.users[v] {
+                    match self.op(u) {
+                        Op::Use(_) => next.push(u),
+                        Op::Phi(ins)
+                            if ins
+                                .iter()
+                                .any(|&(_, x)| x != v && strip_use(self.f, x) == base) =>
+                        {
+                            return true;
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            frontier = next;
+        }
+        false
+    }
+
+    /// A pixel index (or a pixel parameter) converted to float; a computed
+    /// integer such as `(x * 2) as f32`, a block's first pixel, is not.
     fn integer_as_float(&self, v: ValueId) -> bool {
         let v = strip_use(self.f, v);
         if matches!(&self.facts.facts[v], Fact::Index(i) if i.float && i.offset == Offset::Exact(0.0))
@@ -163,7 +195,12 @@ impl Q<'_> {
             _ => None,
         };
         self.f.values[v].ty.is_float()
-            && converted.is_some_and(|x| self.f.values[strip_use(self.f, x)].ty.is_int())
+            && converted.is_some_and(|x| {
+                let x = strip_use(self.f, x);
+                self.f.values[x].ty.is_int()
+                    && (matches!(self.facts.facts[x], Fact::Index(_))
+                        || matches!(self.op(x), Op::Param(_)))
+            })
     }
 
     /// RTIOW v4's camera with v3's loop: `(i as f64 + 0.5) * du` added to

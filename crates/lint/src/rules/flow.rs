@@ -69,6 +69,10 @@ pub fn spell(
             let keep = if half.end == sum.end {
                 let head = source.text.get(sum.start..half.start)?;
                 let plus = head.rfind('+')?;
+                // `c += 0.5`: dropping the term leaves `c;`, so no fix.
+                if head[plus + 1..].starts_with('=') {
+                    return None;
+                }
                 halfpixel_flow::ir::Span::new(sum.start, sum.start + head[..plus].trim_end().len())
             } else if half.start == sum.start {
                 let tail = source.text.get(half.end..sum.end)?;
