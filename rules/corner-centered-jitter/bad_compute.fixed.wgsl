@@ -37,16 +37,16 @@ fn trace(@builtin(global_invocation_id) gid: vec3<u32>) {
 @compute @workgroup_size(8, 8)
 fn primary_rays(@builtin(global_invocation_id) id: vec3<u32>) {
     var rng = id.x + id.y * camera.resolution.x + camera.frame;
-    let jitter = vec2<f32>(rand(&rng), rand(&rng)); //~ corner-centered-jitter
+    let jitter = vec2<f32>(rand(&rng), rand(&rng)) - 0.5; //~ corner-centered-jitter
     let uv = (vec2<f32>(id.xy) + jitter) / vec2<f32>(camera.resolution);
-    let offset = vec2<f32>(rand(&rng), rand(&rng)); //~ corner-centered-jitter
+    let offset = vec2<f32>(rand(&rng) - 0.5, rand(&rng) - 0.5); //~ corner-centered-jitter
     let st = (vec2<f32>(id.xy) + offset) / vec2<f32>(camera.resolution);
     textureStore(output, vec2<i32>(id.xy), vec4<f32>(uv, st));
 }
 
 @compute @workgroup_size(16, 16)
 fn ndc(@builtin(global_invocation_id) id: vec3<u32>) {
-    let p = 2.0 * (vec2<f32>(id.xy) + hash2(id.xy ^ vec2<u32>(camera.frame))) / vec2<f32>(camera.resolution) - 1.0; //~ corner-centered-jitter
+    let p = 2.0 * (vec2<f32>(id.xy) + (hash2(id.xy ^ vec2<u32>(camera.frame)) - 0.5)) / vec2<f32>(camera.resolution) - 1.0; //~ corner-centered-jitter
     textureStore(output, vec2<i32>(id.xy), vec4<f32>(p, 0.0, 1.0));
 }
 

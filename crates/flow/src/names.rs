@@ -214,6 +214,12 @@ pub fn is_offset_name(name: &str) -> bool {
     offsetish && !sizeish
 }
 
+/// `tile_x`, `cell_y`, `chunk_x`: named like the coordinate of a tile or
+/// cell, not of a pixel.
+pub fn is_tile_coordinate_name(name: &str) -> bool {
+    words(name).iter().any(|w| TILE_WORDS.contains(&w.as_str()))
+}
+
 /// `bounds.max.x - bounds.min.x`, `rect.right - rect.left`: the size of a
 /// box, not a position.
 pub fn is_span_pair(hi: &str, lo: &str) -> bool {
@@ -288,6 +294,8 @@ mod tests {
         assert!(!is_world_position_name("cursor_x"));
         assert!(is_span_pair("bounds.max.x", "bounds.min.x"));
         assert!(!is_span_pair("end.x", "start.x"));
+        assert!(is_tile_coordinate_name("tile_x"));
+        assert!(!is_tile_coordinate_name("dst_x"));
         assert!(is_counter_name("i"));
         assert!(!is_counter_name("x"));
     }

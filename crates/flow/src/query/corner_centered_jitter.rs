@@ -46,24 +46,26 @@ struct Jittered {
     index: Index,
     numerator: ValueId,
     divisor: Span,
-    /// Only its name says the index is a pixel coordinate (an integer
-    /// parameter `px`): the finding gets no safe fix.
-    named_index: bool,
+    /// Only a name ties the index to the divisor or makes it a pixel
+    /// coordinate (`params.cell_size`, an integer parameter `px`): the
+    /// finding gets no safe fix.
+    name_tied: bool,
     /// The extent as written, without its conversion to float.
     extent: Option<ValueId>,
 }
 
 impl Q<'_> {
     /// `v` divides a jittered pixel index by its extent: the extent the
-    /// index runs over (an image dimension, or a loop bound where the index
-    /// and the extent are named like a pixel coordinate and its extent), or, for an index the code proves addresses pixels (an
-    /// invocation id) or an integer parameter named like a pixel
-    /// coordinate, a divisor named like an extent (`camera.resolution`).
+    /// index runs over (an image dimension, or a loop bound where the
+    /// index and the extent are named like a pixel coordinate and its
+    /// extent), or a divisor named like an extent (`camera.resolution`)
+    /// for an index the code proves addresses pixels (an invocation id)
+    /// or an integer parameter named like a pixel coordinate.
     fn jittered_sample(&self, v: ValueId) -> Option<Jittered> {
         let Op::Binary(op, n, d) = *self.op(v) else {
             return None;
         };
-        let divisor = (op == BinOp::Div).then(|| self.jitter_through_conversions(d));
+        let divisor = (op == BinOp::Div).then(|| self.unconverted(d, true));
         if let Fact::Normalized {
             index,
             numerator,
@@ -76,8 +78,8 @@ impl Q<'_> {
                 index: index.clone(),
                 numerator: *numerator,
                 divisor: *span,
-                named_index: false,
-                extent: (op == BinOp::Div).then(|| self.as_written(d)),
+                name_tied: false,
+                extent: (op == BinOp::Div).then(|| self.unconverted(d, false)),
             });
         }
         // `2.0 * (p + j) / res`: a constant factor is no other grid.
@@ -86,28 +88,32 @@ impl Q<'_> {
             Op::Binary(BinOp::Mul, a, b) if self.constant(b).is_some() => a,
             _ => n,
         };
-        let named_extent = divisor.is_some_and(|d| {
-            self.extent_names(d)
-                .iter()
-                .any(|n| crate::names::is_extent_name(n))
-        });
-        if op != BinOp::Div || !self.f.values[v].ty.is_float() || !named_extent || self.const_of(d)
+        let named = |is: fn(&str) -> bool| {
+            divisor.is_some_and(|d| self.extent_names(d).iter().any(|n| is(n)))
+        };
+        if op != BinOp::Div
+            || !self.f.values[v].ty.is_float()
+            || !named(crate::names::is_extent_name)
+            || self.const_of(d)
         {
             return None;
         }
-        let (index, named_index) = match &self.facts.facts[n] {
+        let index = match &self.facts.facts[n] {
             Fact::Index(index) if index.float && index.extent.is_none() && self.is_pixel(index) => {
-                (index.clone(), false)
+                index.clone()
             }
-            Fact::Unknown => (self.jittered_parameter(n, 0)?, true),
+            // Both ends by name: an image's extent (not `kernel_size`).
+            Fact::Unknown if named(crate::names::is_image_extent_name) => {
+                self.jittered_parameter(n, 0)?
+            }
             _ => return None,
         };
         Some(Jittered {
             index,
             numerator: n,
             divisor: self.f.values[d].span,
-            named_index,
-            extent: Some(self.as_written(d)),
+            name_tied: true,
+            extent: Some(self.unconverted(d, false)),
         })
     }
 
@@ -130,7 +136,7 @@ impl Q<'_> {
                 let (index, other) = match self.jittered_parameter(a, depth + 1) {
                     Some(i) => (i, offset(b, sign)?),
                     None if op == BinOp::Add => (
-                        self.named_parameter_index(b)
+                        self.pixel_parameter(b)
                             .or_else(|| self.jittered_parameter(b, depth + 1))?,
                         offset(a, 1.0)?,
                     ),
@@ -145,15 +151,26 @@ impl Q<'_> {
                     && self.f.values[v].ty.is_float()
                     && self.effect(v) == Some(crate::api::Effect::Convert) =>
             {
-                let i = self.named_parameter_index(args[0])?;
-                Some(Index {
-                    float: true,
-                    root: i.root,
-                    ..i
-                })
+                let i = self.pixel_parameter(args[0])?;
+                Some(Index { float: true, ..i })
             }
-            _ => self.named_parameter_index(v).filter(|i| i.float),
+            _ => self.pixel_parameter(v).filter(|i| i.float),
         }
+    }
+
+    /// [`Q::named_parameter_index`], but not a step (`dx`), a world
+    /// position (`world_x`) or a tile's coordinate (`tile_x`): their
+    /// jitter is no pixel's.
+    fn pixel_parameter(&self, v: ValueId) -> Option<Index> {
+        let i = self.named_parameter_index(v)?;
+        let Op::Param(n) = *self.op(i.root) else {
+            return None;
+        };
+        let name = &self.f.params[n].name;
+        let other = crate::names::is_offset_name(name)
+            || crate::names::is_world_position_name(name)
+            || crate::names::is_tile_coordinate_name(name);
+        (!other).then_some(i)
     }
 
     /// The term of the sum `v` that is the jittered parameter (where the
@@ -171,31 +188,13 @@ impl Q<'_> {
         }
     }
 
-    /// The value `v` converts, as the code reads it (`dims` of
-    /// `vec2<f32>(dims)`, `w` of `w as f32`).
-    fn as_written(&self, mut v: ValueId) -> ValueId {
+    /// The value `v` converts (`dims` of `vec2<f32>(dims)`, `w` of `w as
+    /// f32`): as the code reads it, or, `through_lets`, as it was made.
+    fn unconverted(&self, mut v: ValueId, through_lets: bool) -> ValueId {
         for _ in 0..6 {
             match self.op(v) {
                 Op::Cast(x) | Op::Unary(UnOp::Deref, x) => v = *x,
-                Op::Call(_, args)
-                    if !args.is_empty()
-                        && matches!(
-                            self.effect(v),
-                            Some(crate::api::Effect::Convert | crate::api::Effect::Unwrap)
-                        ) =>
-                {
-                    v = args[0]
-                }
-                _ => break,
-            }
-        }
-        v
-    }
-
-    fn jitter_through_conversions(&self, mut v: ValueId) -> ValueId {
-        for _ in 0..6 {
-            match self.op(v) {
-                Op::Cast(x) | Op::Use(x) | Op::Unary(UnOp::Deref, x) => v = *x,
+                Op::Use(x) if through_lets => v = *x,
                 Op::Call(_, args)
                     if !args.is_empty()
                         && matches!(
@@ -222,8 +221,14 @@ impl Q<'_> {
         } else {
             f.values[v].span
         };
+        // An integer offset (`gen_range(-1..=1)`) picks a neighbour: no
+        // sub-pixel jitter.
+        let integer = |x: ValueId| f.values[x].ty.is_int();
+        if integer(strip_use(f, sample)) || self.facts.users[sample].iter().any(|u| integer(*u)) {
+            return None;
+        }
         let root_is_int = f.values[index.root].ty.is_int() || !f.values[index.root].ty.is_float();
-        let mut safe = root_is_int && !c.named_index;
+        let mut safe = root_is_int && !c.name_tied;
         // The offset alone has mean 0 (`rand() - 0.5`, a `let` or a helper
         // holding it): the finding and the fix go on it.
         let offset = strip_use(f, sample);
@@ -246,13 +251,16 @@ impl Q<'_> {
                     _ => true,
                 })
                 .count();
-            safe &= reads <= 1;
+            safe &= reads <= 1 && !self.components_read_elsewhere(offset);
             let plan = match (self.minus_half_each(offset), self.centered_range(offset)) {
-                (Some(parts), _) => FixPlan::DropOffset { parts },
-                (None, Some((range, inclusive))) => FixPlan::UnitRange { range, inclusive },
-                (None, None) => FixPlan::AddHalf { target: span },
+                (Some(parts), _) => Some(FixPlan::DropOffset { parts }),
+                (None, Some((range, inclusive))) => Some(FixPlan::UnitRange { range, inclusive }),
+                // A part of a tuple made elsewhere (`let (jx, jy) = if …`):
+                // its span is a pattern, no place for `+ 0.5`.
+                (None, None) if self.field_of_unknown(offset) => None,
+                (None, None) => Some(FixPlan::AddHalf { target: span }),
             };
-            (span, Some(plan))
+            (span, plan)
         } else {
             let minus_half = self.minus_half_in_sum(numerator, 0);
             let plan = match minus_half {
@@ -370,6 +378,30 @@ impl Q<'_> {
             .then_some((self.f.values[range].span, inclusive))
     }
 
+    /// `v` is a field of a value that is no literal aggregate (a tuple a
+    /// branch or a call made).
+    fn field_of_unknown(&self, v: ValueId) -> bool {
+        matches!(*self.op(v), Op::Field(base, _)
+            if !matches!(self.op(strip_use(self.f, base)), Op::Construct(_)))
+    }
+
+    /// The vector offset `v` is built of `let`s some other code reads too
+    /// (`vec2(jx, jy)` with `jx` a weight as well): editing their
+    /// initializers changes that code.
+    fn components_read_elsewhere(&self, v: ValueId) -> bool {
+        let parts = match self.op(v) {
+            Op::Construct(parts) => parts,
+            Op::Call(_, args) if self.effect(v) == Some(crate::api::Effect::VectorNew) => args,
+            _ => return false,
+        };
+        parts.iter().any(|p| {
+            let c = strip_use(self.f, *p);
+            self.facts.users[c]
+                .iter()
+                .any(|u| *u != v && !parts.contains(u) && !matches!(self.op(*u), Op::Opaque(_)))
+        })
+    }
+
     /// [`Self::minus_half`] of the offset, or of each component of a
     /// vector of them (`vec2(rand() - 0.5, rand() - 0.5)`).
     fn minus_half_each(&self, v: ValueId) -> Option<Vec<(Span, Span)>> {
@@ -383,10 +415,14 @@ impl Q<'_> {
             Op::Call(_, args) if self.effect(v) == Some(crate::api::Effect::VectorNew) => args,
             _ => return None,
         };
-        parts
+        // `vec2(r, r)`: one edit of `r`.
+        let mut edits: Vec<(Span, Span)> = parts
             .iter()
             .map(|p| self.minus_half(strip_use(self.f, *p)).map(span))
-            .collect()
+            .collect::<Option<_>>()?;
+        edits.sort();
+        edits.dedup();
+        Some(edits)
     }
 
     /// The `- 0.5` in the sum of an index and a sample in `[0, 1)`
