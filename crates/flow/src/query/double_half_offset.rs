@@ -14,6 +14,7 @@ use std::collections::HashSet;
 /// `double-half-offset`: a second half-pixel offset, decided by value.
 pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
     let mut out = Vec::new();
+    let gathering = gathering_params(m, facts);
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
         let mut twins: Option<HashSet<Key>> = None;
@@ -38,7 +39,7 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                 };
                 let twins = twins.get_or_insert_with(|| q.minus_half_keys());
                 if twins.contains(&ff.keys[strip_use(f, base)])
-                    || q.gathers_at(v, 0)
+                    || q.gathers_at(v, &gathering, 0)
                     || q.on_one_branch(v, base)
                 {
                     continue;
@@ -48,6 +49,46 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
         }
     }
     out
+}
+
+/// Per function, per parameter: the parameter reaches a `textureGather`
+/// coordinate, in the function or through the helpers it is passed to. A
+/// corner passed to a gathering helper is the gather's point, as it is
+/// when the gather is written in place.
+fn gathering_params(m: &Module, facts: &ModuleFacts) -> Vec<Vec<bool>> {
+    let mut gathering: Vec<Vec<bool>> = m
+        .functions
+        .iter()
+        .map(|f| vec![false; f.params.len()])
+        .collect();
+    let gathers = m.functions.iter().any(|f| {
+        f.values
+            .iter()
+            .any(|v| matches!(&v.op, Op::Call(Callee::Path(p), _) if api::is_gather(p)))
+    });
+    if !gathers {
+        return gathering;
+    }
+    // Helpers of helpers: a round per level, as far as calls nest.
+    for _ in 0..m.functions.len().min(8) {
+        let mut changed = false;
+        for (g, (f, ff)) in m.functions.iter().zip(&facts.functions).enumerate() {
+            let q = Q { f, facts: ff };
+            for (v, val) in f.values.iter().enumerate() {
+                if let Op::Param(n) = val.op {
+                    if n < gathering[g].len() && !gathering[g][n] && q.gathers_at(v, &gathering, 0)
+                    {
+                        gathering[g][n] = true;
+                        changed = true;
+                    }
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    gathering
 }
 
 impl Q<'_> {
@@ -266,16 +307,29 @@ impl Q<'_> {
     }
 
     /// `textureGather(…, (center + 0.5) / dims)`: a gather reads the 2×2
-    /// texels around a corner, so the corner is the point.
-    fn gathers_at(&self, v: ValueId, depth: usize) -> bool {
+    /// texels around a corner, so the corner is the point; so is a corner
+    /// passed as a parameter that reaches a gather (`gathering`).
+    fn gathers_at(&self, v: ValueId, gathering: &[Vec<bool>], depth: usize) -> bool {
         if depth > 8 {
             return false;
         }
         self.facts.users[v].iter().any(|&u| match self.op(u) {
             Op::Cast(_) | Op::Use(_) | Op::Binary(BinOp::Mul | BinOp::Div, ..) => {
-                self.gathers_at(u, depth + 1)
+                self.gathers_at(u, gathering, depth + 1)
             }
             Op::Call(Callee::Path(p), _) => api::is_gather(p),
+            Op::Call(callee, args) => {
+                let g = match callee {
+                    Callee::Local(g) => Some(*g),
+                    Callee::Method(_) => self.f.self_method(u),
+                    _ => None,
+                };
+                g.and_then(|g| gathering.get(g)).is_some_and(|params| {
+                    args.iter()
+                        .zip(params)
+                        .any(|(&a, &gathers)| gathers && a == v)
+                })
+            }
             _ => false,
         })
     }
