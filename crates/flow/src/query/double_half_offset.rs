@@ -41,6 +41,7 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                 if twins.contains(&ff.keys[strip_use(f, base)])
                     || q.gathers_at(v, &gathering, 0)
                     || q.on_one_branch(v, base)
+                    || (!on_base && q.interval_end(v, 0))
                 {
                     continue;
                 }
@@ -330,6 +331,28 @@ impl Q<'_> {
                         .any(|(&a, &gathers)| gathers && a == v)
                 })
             }
+            _ => false,
+        })
+    }
+
+    /// The sum is an end of an interval: compared (`p < c + 0.5`), a
+    /// range's end, clipped by `min`/`max` or a `clamp`'s bound. Half a
+    /// pixel from a center is then the pixel's edge (its right or bottom
+    /// side, a coverage box), not a second center offset.
+    fn interval_end(&self, v: ValueId, depth: usize) -> bool {
+        if depth > 4 {
+            return false;
+        }
+        self.facts.users[v].iter().any(|&u| match self.op(u) {
+            Op::Use(_) => self.interval_end(u, depth + 1),
+            Op::Cast(_) if self.f.values[u].ty.is_float() => self.interval_end(u, depth + 1),
+            Op::Binary(BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, ..) => true,
+            Op::Range { .. } => true,
+            Op::Call(_, args) => match self.effect(u) {
+                Some(Effect::Min | Effect::Max) => true,
+                Some(Effect::Clamp) => args.iter().skip(1).any(|&a| a == v),
+                _ => false,
+            },
             _ => false,
         })
     }
