@@ -246,7 +246,11 @@ impl Q<'_> {
     }
 
     /// RTIOW v4's camera with v3's loop: `(i as f64 + 0.5) * du` added to
-    /// a base `pixel00_loc` that already holds `0.5 * (du + dv)`.
+    /// a base `pixel00_loc` that already holds `0.5 * (du + dv)`. By value:
+    /// the half in the base must be of the step `du` that scales the
+    /// index, added with the same sign; half of another delta (a map's
+    /// size, a viewport, a margin) or `upper_left - 0.5 * du` is no
+    /// second half step.
     fn base_carries_half(&self, add: ValueId, base: ValueId) -> Option<Evidence> {
         if !self.integer_as_float(base) {
             return None;
@@ -259,11 +263,15 @@ impl Q<'_> {
                 _ => break,
             }
         }
-        let product = *self.facts.users[up]
+        let (product, step) = self.facts.users[up]
             .iter()
-            .find(|u| matches!(self.op(**u), Op::Binary(BinOp::Mul, ..)))?;
-        // The sums the scaled index is a term of.
-        let mut term = product;
+            .find_map(|&u| match *self.op(u) {
+                Op::Binary(BinOp::Mul, a, b) => Some((u, if a == up { b } else { a })),
+                _ => None,
+            })?;
+        let step = self.facts.keys[strip_use(f, step)];
+        // The sums the scaled index is a term of, and its sign in them.
+        let (mut term, mut sign) = (product, 1.0);
         for _ in 0..8 {
             let sum = *self.facts.users[term].iter().find(|u| {
                 matches!(
@@ -271,10 +279,16 @@ impl Q<'_> {
                     Op::Binary(BinOp::Add | BinOp::Sub, ..) | Op::Use(_)
                 )
             })?;
-            if let Op::Binary(_, a, b) = *self.op(sum) {
-                let other = if a == term { b } else { a };
+            if let Op::Binary(op, a, b) = *self.op(sum) {
+                let minus = if op == BinOp::Sub { -1.0 } else { 1.0 };
+                let (other, other_sign) = if a == term {
+                    (b, minus)
+                } else {
+                    sign *= minus;
+                    (a, 1.0)
+                };
                 let def = strip_use(f, other);
-                if def != other && self.holds_half_delta(def, 0) {
+                if def != other && self.holds_half_delta(def, step, other_sign * sign, 0) {
                     let name = f.values[other]
                         .name
                         .clone()
@@ -291,18 +305,46 @@ impl Q<'_> {
         None
     }
 
-    /// A sum with a term `0.5 * d`, `d * 0.5` or `d / 2.0`.
-    fn holds_half_delta(&self, v: ValueId, depth: usize) -> bool {
+    /// A sum with a term `0.5 * d`, `d * 0.5` or `d / 2.0` where `d` has
+    /// the term `step`, the whole with `sign` (the scaled index's sign).
+    fn holds_half_delta(&self, v: ValueId, step: Key, sign: f64, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        let f = self.f;
+        match *self.op(v) {
+            Op::Binary(op @ (BinOp::Add | BinOp::Sub), a, b) => {
+                let minus = if op == BinOp::Sub { -sign } else { sign };
+                self.holds_half_delta(strip_use(f, a), step, sign, depth + 1)
+                    || self.holds_half_delta(strip_use(f, b), step, minus, depth + 1)
+            }
+            Op::Binary(BinOp::Mul, a, b) if sign > 0.0 => {
+                (self.is_half(a) && self.has_term(b, step, 1.0, 0))
+                    || (self.is_half(b) && self.has_term(a, step, 1.0, 0))
+            }
+            Op::Binary(BinOp::Div, a, b) if sign > 0.0 => {
+                self.constant(b) == Some(2.0) && self.has_term(a, step, 1.0, 0)
+            }
+            _ => false,
+        }
+    }
+
+    /// `v` is `step`, or a sum with `step` as a term of `sign`.
+    fn has_term(&self, v: ValueId, step: Key, sign: f64, depth: usize) -> bool {
+        let v = strip_use(self.f, v);
+        if self.facts.keys[v] == step {
+            return sign > 0.0;
+        }
         if depth > 8 {
             return false;
         }
         match *self.op(v) {
-            Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
-                self.holds_half_delta(strip_use(self.f, a), depth + 1)
-                    || self.holds_half_delta(strip_use(self.f, b), depth + 1)
+            Op::Binary(BinOp::Add, a, b) => {
+                self.has_term(a, step, sign, depth + 1) || self.has_term(b, step, sign, depth + 1)
             }
-            Op::Binary(BinOp::Mul, a, b) => self.is_half(a) || self.is_half(b),
-            Op::Binary(BinOp::Div, _, b) => self.constant(b) == Some(2.0),
+            Op::Binary(BinOp::Sub, a, b) => {
+                self.has_term(a, step, sign, depth + 1) || self.has_term(b, step, -sign, depth + 1)
+            }
             _ => false,
         }
     }
