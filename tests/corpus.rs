@@ -147,6 +147,7 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
         if !expected_lines.contains(&line) {
             failures.push(format!("Noisy: line {line}: {}: {}", d.rule, d.message));
         }
+        failures.extend(placement(d, line));
         let first = d.message.chars().next().unwrap_or(' ');
         if first.is_uppercase() || d.message.ends_with('.') {
             failures.push(format!(
@@ -167,6 +168,36 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
     }
     if bless {
         bless_fixed(case, &source);
+    }
+    failures
+}
+
+/// A finding sits on text: its primary span and labels cover some, and a
+/// fix edits some (two insertions at one offset wrap nothing, as `( +
+/// 0.5)` does around a value made by no text, such as a merge of branches).
+fn placement(d: &halfpixel::diagnostic::Diagnostic, line: usize) -> Vec<String> {
+    let mut failures = Vec::new();
+    let empty = |s: halfpixel::source::Span| s.end <= s.start;
+    if empty(d.primary.span) || d.secondary.iter().any(|l| empty(l.span)) {
+        failures.push(format!(
+            "Span: line {line}: {}: a label covers no text: {}",
+            d.rule, d.message
+        ));
+    }
+    if let Some(fix) = &d.fix {
+        let mut insertions: Vec<usize> = fix
+            .edits
+            .iter()
+            .filter(|e| empty(e.span))
+            .map(|e| e.span.start)
+            .collect();
+        insertions.sort_unstable();
+        if insertions.windows(2).any(|w| w[0] == w[1]) {
+            failures.push(format!(
+                "Span: line {line}: {}: the fix wraps no text: {}",
+                d.rule, fix.message
+            ));
+        }
     }
     failures
 }

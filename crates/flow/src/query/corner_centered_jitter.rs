@@ -232,9 +232,22 @@ impl Q<'_> {
         // The offset alone has mean 0 (`rand() - 0.5`, a `let` or a helper
         // holding it): the finding and the fix go on it.
         let offset = strip_use(f, sample);
+        // A value the branches merge (`let jx = if … { … } else { … }`, a
+        // `let mut` assigned again on a branch) has no text of its own: the
+        // finding goes on its read, and there is no fix (the half would
+        // have to go into each branch).
+        let merged = matches!(self.op(offset), Op::Phi(_))
+            || f.values[offset].span.end <= f.values[offset].span.start;
         let zero_mean = matches!(self.facts.facts[offset], Fact::Random { lo, hi } if (lo + hi).abs() < MEAN_TOLERANCE);
         let (primary, fix) = if zero_mean {
-            let span = f.values[offset].span;
+            let span = if merged {
+                [sample, numerator, v]
+                    .map(|x| f.values[x].span)
+                    .into_iter()
+                    .find(|s| s.end > s.start)?
+            } else {
+                f.values[offset].span
+            };
             // A `let` read elsewhere too would change there as well.
             // A tuple destructured by `let (jx, jy) = (…, …)` that nothing
             // reads whole is no read of its parts.
@@ -253,6 +266,7 @@ impl Q<'_> {
                 .count();
             safe &= reads <= 1 && !self.components_read_elsewhere(offset);
             let plan = match (self.minus_half_each(offset), self.centered_range(offset)) {
+                _ if merged => None,
                 (Some(parts), _) => Some(FixPlan::DropOffset { parts }),
                 (None, Some((range, inclusive))) => Some(FixPlan::UnitRange { range, inclusive }),
                 // A part of a tuple made elsewhere (`let (jx, jy) = if …`):
@@ -287,9 +301,12 @@ impl Q<'_> {
             });
             (offset.unwrap_or(mapped), plan)
         };
-        let offset_alone = zero_mean || primary != mapped;
+        // A WGSL `var` read has no text: the merged offset is reported on
+        // the sum it is added in.
+        let read_has_text = f.values[sample].span.end > f.values[sample].span.start;
+        let offset_alone = (zero_mean && (read_has_text || !merged)) || primary != mapped;
         let mut labels = self.labels(index);
-        if !offset_alone {
+        if !offset_alone && read_has_text {
             labels.push(Evidence {
                 span: f.values[sample].span,
                 message: "a random sample here".to_string(),

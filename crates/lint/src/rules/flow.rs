@@ -23,6 +23,8 @@ pub fn spell(
         replacement: what,
     };
     match plan {
+        // A value with no text (a merge of branches): no place to wrap.
+        FixPlan::AddHalf { target } if target.end <= target.start => None,
         FixPlan::AddHalf { target } => Some((
             "add the half-pixel offset".to_string(),
             super::wrap_plus_half(span(*target)),
