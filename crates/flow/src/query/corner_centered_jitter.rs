@@ -221,10 +221,9 @@ impl Q<'_> {
         } else {
             f.values[v].span
         };
-        // An integer offset (`gen_range(-1..=1)`) picks a neighbour: no
-        // sub-pixel jitter.
-        let integer = |x: ValueId| f.values[x].ty.is_int();
-        if integer(strip_use(f, sample)) || self.facts.users[sample].iter().any(|u| integer(*u)) {
+        // An integer offset (`gen_range(-1..=1)`, also converted to float
+        // before the add) picks a neighbour: no sub-pixel jitter.
+        if self.integer_offset(sample) {
             return None;
         }
         let root_is_int = f.values[index.root].ty.is_int() || !f.values[index.root].ty.is_float();
@@ -371,6 +370,57 @@ impl Q<'_> {
             }
             _ => None,
         }
+    }
+
+    /// The values the offset `v` is read from, through lets and
+    /// conversions (`dy` of `dy as f32`, the call of `f32::from(…)`).
+    fn converted_from(&self, v: ValueId) -> Vec<ValueId> {
+        let mut chain = vec![v];
+        let mut v = v;
+        for _ in 0..8 {
+            v = match self.op(v) {
+                Op::Use(x) | Op::Cast(x) => *x,
+                Op::Call(_, args)
+                    if args.len() == 1 && self.effect(v) == Some(crate::api::Effect::Convert) =>
+                {
+                    args[0]
+                }
+                _ => break,
+            };
+            chain.push(v);
+        }
+        chain
+    }
+
+    /// The offset `v` is an integer before it is converted: typed so, a
+    /// draw from a range of integers (`gen_range(-1..=1) as f32`), or an
+    /// untyped draw an integer user types (`x as i32 + gen_range(-1..=1)`).
+    fn integer_offset(&self, v: ValueId) -> bool {
+        self.converted_from(v).into_iter().any(|x| {
+            self.f.values[x].ty.is_int()
+                || self.integer_range(x)
+                || self.facts.users[x]
+                    .iter()
+                    .any(|u| self.f.values[*u].ty.is_int())
+        })
+    }
+
+    /// The range `rng.gen_range(…)` draws `v` from, as its op.
+    fn drawn_range(&self, v: ValueId) -> Option<&Op> {
+        let Op::Call(callee, args) = self.op(v) else {
+            return None;
+        };
+        if self.effect(v) != Some(crate::api::Effect::RandomRange) {
+            return None;
+        }
+        let range = *args.get(usize::from(matches!(callee, Callee::Method(_))))?;
+        Some(self.op(range))
+    }
+
+    /// `gen_range(-1..=1)`: a draw from a range whose ends are integers.
+    fn integer_range(&self, v: ValueId) -> bool {
+        let int = |x: &Option<ValueId>| x.is_some_and(|x| self.f.values[x].ty.is_int());
+        matches!(self.drawn_range(v), Some(Op::Range { start, end, .. }) if int(start) || int(end))
     }
 
     /// `rng.gen_range(-0.5..0.5)`: the range's span, and whether it is
