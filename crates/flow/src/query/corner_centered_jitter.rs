@@ -394,14 +394,23 @@ impl Q<'_> {
 
     /// The offset `v` is an integer before it is converted: typed so, a
     /// draw from a range of integers (`gen_range(-1..=1) as f32`), or an
-    /// untyped draw an integer user types (`x as i32 + gen_range(-1..=1)`).
+    /// untyped draw the integer arithmetic it takes part in types (`x as
+    /// i32 + gen_range(-1..=1)`). Other integer users (`bitcast<u32>(j)`
+    /// reseeding a hash) say nothing of the offset.
     fn integer_offset(&self, v: ValueId) -> bool {
         self.converted_from(v).into_iter().any(|x| {
             self.f.values[x].ty.is_int()
                 || self.integer_range(x)
-                || self.facts.users[x]
-                    .iter()
-                    .any(|u| self.f.values[*u].ty.is_int())
+                || self.facts.users[x].iter().any(|u| {
+                    self.f.values[*u].ty.is_int()
+                        && matches!(
+                            self.op(*u),
+                            Op::Binary(
+                                BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Rem,
+                                ..
+                            )
+                        )
+                })
         })
     }
 
