@@ -331,11 +331,17 @@ impl Q<'_> {
             message: format!("then divided by the extent `{extent}` here"),
         });
         let (lo, hi) = (shown(lo), shown(hi));
-        let range = format!("[{}, {})", signed(&name, lo), signed(&name, hi));
+        // `gen_range(-0.5..=0.5)` reaches its end.
+        let close = if self.inclusive_range(sample) {
+            ']'
+        } else {
+            ')'
+        };
+        let range = format!("[{}, {}{close}", signed(&name, lo), signed(&name, hi));
         Some(Finding {
             rule: "corner-centered-jitter",
             message: format!(
-                "random offset in `[{lo}, {hi})` centers the samples of pixel `{name}` on its corner"
+                "random offset in `[{lo}, {hi}{close}` centers the samples of pixel `{name}` on its corner"
             ),
             primary,
             primary_label: if offset_alone {
@@ -430,6 +436,19 @@ impl Q<'_> {
     fn integer_range(&self, v: ValueId) -> bool {
         let int = |x: &Option<ValueId>| x.is_some_and(|x| self.f.values[x].ty.is_int());
         matches!(self.drawn_range(v), Some(Op::Range { start, end, .. }) if int(start) || int(end))
+    }
+
+    /// The offset `v` is drawn from an inclusive range (`gen_range(-0.5..=0.5)`).
+    fn inclusive_range(&self, v: ValueId) -> bool {
+        self.converted_from(v).into_iter().any(|x| {
+            matches!(
+                self.drawn_range(x),
+                Some(Op::Range {
+                    inclusive: true,
+                    ..
+                })
+            )
+        })
     }
 
     /// `rng.gen_range(-0.5..0.5)`: the range's span, and whether it is
