@@ -230,6 +230,49 @@ impl Lcg {
 /// Random line edits over the rule corpus's Rust files, one file after
 /// another as one text: literals changed, lines duplicated, removed and
 /// inserted.
+const PAINTER: &str = "pub trait Painter {
+    fn fill(&mut self, x: i32, y: i32, w: u32, h: u32);
+}
+
+pub fn strike<P: Painter>(p: &mut P, base: f32, offset: f32, em: f32) {
+    let top = base - offset * em;
+    p.fill(0, top as i32, 4, 1);
+}
+";
+
+/// A method call on a receiver of unknown type reaches the one method of
+/// the file of its name, a trait's bodiless declaration too: edits of the
+/// declaration, and a second one of the same name, reach the caller.
+#[test]
+fn method_declarations_reach_their_callers() {
+    let mut t = vec![PAINTER.to_string()];
+    // A second trait declares `fill` too: the call could be either.
+    step(&mut t, |s| {
+        format!("{s}\npub trait Border {{\n    fn fill(&mut self, x: i32, y: i32, w: u32, h: u32);\n}}\n")
+    });
+    step(&mut t, |s| {
+        s.replace("pub trait Border", "pub trait Outline")
+    });
+    step(&mut t, |s| {
+        s.replace(
+            "\npub trait Outline {\n    fn fill(&mut self, x: i32, y: i32, w: u32, h: u32);\n}\n",
+            "",
+        )
+    });
+    // The declaration loses its size: a colour follows the position.
+    step(&mut t, |s| s.replacen("w: u32, h: u32", "argb: u32", 1));
+    step(&mut t, |s| s.replacen("argb: u32", "w: u32, h: u32", 1));
+    // The caller alone changes.
+    step(&mut t, |s| {
+        s.replace("let top = base", "let top = 2.0 * base")
+    });
+    let counts: Vec<usize> = check_sequence("painter", &t, &RuleFilter::default())
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    assert_eq!(counts, [1, 0, 0, 1, 0, 1, 1]);
+}
+
 #[test]
 fn random_edits_of_the_corpus_agree() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");

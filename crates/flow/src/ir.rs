@@ -314,8 +314,11 @@ pub struct Function {
     pub blocks: Vec<Block>,
     /// Closures: the enclosing function.
     pub parent: Option<FunctionId>,
-    /// Calls `self.m(…)` that the front end resolved to a function of the
-    /// file, by call value, in order. The call stays a
+    /// Method calls that the front end resolved to a function of the
+    /// file, by call value, in order: `self.m(…)` through the `impl` it
+    /// is in, any other receiver (`renderer.rectangle(…)` with `R:
+    /// Renderer`) when one method of the file's inherent `impl`s and trait
+    /// declarations (a bodiless one too) has the name. The call stays a
     /// [`Callee::Method`] (the API table still reads its name); only
     /// queries that ask about the callee's parameters follow it.
     pub self_methods: Vec<(ValueId, FunctionId)>,
@@ -324,7 +327,7 @@ pub struct Function {
 impl Function {
     pub const ENTRY: BlockId = 0;
 
-    /// The function of the file a `self.m(…)` call `v` calls, if known.
+    /// The function of the file a method call `v` calls, if known.
     pub fn self_method(&self, v: ValueId) -> Option<FunctionId> {
         self.self_methods
             .binary_search_by_key(&v, |(c, _)| *c)

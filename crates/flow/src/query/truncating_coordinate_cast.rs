@@ -55,7 +55,7 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
                 if !signed || !(from.is_float() || from.scalar == Scalar::Unknown) {
                     continue;
                 }
-                match q.truncation(v, operand, &zero_tested) {
+                match q.truncation(&callees, v, operand, &zero_tested) {
                     Some(finding) => out.push(finding),
                     None => {
                         let value = q.through_trunc(operand);
@@ -70,6 +70,37 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
         out.extend(q.splits(&unreported));
     }
     out
+}
+
+/// Parameter `n` is one of a signed pair (`x: i32, y: i32`, `isize`)
+/// beside an unsigned pair (`w: u32, h: u32`), before or after it: a
+/// rectangle's position, which may lie left of or above the canvas: the
+/// label on the parameter. A `color: u32` after the pair is no size.
+fn rectangle_position(params: &[Param], n: usize, callee: &str) -> Option<Evidence> {
+    let written = |i: usize, signed: bool| {
+        params.get(i).is_some_and(|p| {
+            p.annotated && p.ty.width == 1 && p.ty.scalar == (Scalar::Int { signed })
+        })
+    };
+    let pair = [n.checked_sub(1), Some(n)]
+        .into_iter()
+        .flatten()
+        .find(|&first| written(first, true) && written(first + 1, true))?;
+    let size = [Some(pair + 2), pair.checked_sub(2)]
+        .into_iter()
+        .flatten()
+        .find(|&first| written(first, false) && written(first + 1, false))?;
+    let name = |i: usize| &params[i].name;
+    Some(Evidence {
+        span: params[n].span,
+        message: format!(
+            "`{callee}` takes `{}, {}` as a signed position beside the unsigned size `{}, {}`: it draws at negative positions",
+            name(pair),
+            name(pair + 1),
+            name(size),
+            name(size + 1)
+        ),
+    })
 }
 
 /// What the module's functions do with their parameters, asked of the
@@ -189,6 +220,7 @@ impl Callees<'_> {
 impl Q<'_> {
     fn truncation(
         &self,
+        callees: &Callees,
         v: ValueId,
         operand: ValueId,
         zero_tested: &std::cell::OnceCell<HashSet<Key>>,
@@ -226,7 +258,7 @@ impl Q<'_> {
         if let Some(found) = self.offset_tested(v, operand, zero_tested, &plan, how) {
             return Some(found);
         }
-        if let Some(found) = self.drawn_at(v, operand, value, &interval, &plan, how) {
+        if let Some(found) = self.drawn_at(callees, v, operand, value, &interval, &plan, how) {
             return Some(found);
         }
         if let Some(found) = self.rounded_by_truncation(v, operand, value) {
@@ -460,11 +492,16 @@ impl Q<'_> {
 
     /// `canvas.draw_pixmap(dx as i32, dy as i32, …)`: the integer is the
     /// position of an API that draws an image partly off the canvas, so
-    /// its callers mean it to go below zero. The float must be negative by
-    /// the code (a difference, a negation…), or named like an offset, a
+    /// its callers mean it to go below zero; or of a function or method of
+    /// the file whose signature is a rectangle's, a signed position beside
+    /// an unsigned size (`fn rectangle(&mut self, x: i32, y: i32, w: u32,
+    /// h: u32, …)`, a trait's declaration too). The float must be negative
+    /// by the code (a difference, a negation…), or named like an offset, a
     /// prior only, which gets no safe fix; a size or a margin is neither.
+    #[allow(clippy::too_many_arguments)]
     fn drawn_at(
         &self,
+        callees: &Callees,
         v: ValueId,
         operand: ValueId,
         value: ValueId,
@@ -473,13 +510,19 @@ impl Q<'_> {
         how: &str,
     ) -> Option<Finding> {
         let f = self.f;
-        if !f.values[operand].ty.is_float() || f.values[v].ty.width > 1 {
+        if f.values[v].ty.width > 1 || self.scaled_non_negative(value) {
             return None;
         }
-        if self.scaled_non_negative(value) {
+        let (call, at, signature) = self.signed_position_use(callees, v, 0)?;
+        // Fields of a struct of another file have no type here: a term
+        // that is a float elsewhere says what the number is.
+        let float = f.values[operand].ty.is_float()
+            || (signature.is_some()
+                && f.values[operand].ty.scalar == Scalar::Unknown
+                && self.float_by_use(operand));
+        if !float {
             return None;
         }
-        let (call, at) = self.signed_position_use(v, 0)?;
         let negative = interval
             .negative()
             .filter(|e| !crate::interval::from_parameter(e))
@@ -505,6 +548,7 @@ impl Q<'_> {
                 message: format!("the position `{callee}` draws at"),
             });
         }
+        labels.extend(signature);
         Some(Finding {
             rule: "truncating-coordinate-cast",
             message: format!(
@@ -516,26 +560,111 @@ impl Q<'_> {
             notes: vec![
                 format!("`{callee}` draws left of or above the canvas at negative positions; an offset of -0.5 truncates to 0 like +0.5, so the image moves toward the origin from both sides, while `floor` moves it the same way everywhere"),
             ],
-            fix: self.floor_fix(v, operand, plan.clone()),
+            fix: self.floor_fix_of(v, plan.clone(), float),
             fix_is_safe: !named,
         })
     }
 
+    /// `run.line_y - metrics.offset * font_size`, cast with `as`, so a
+    /// number: the arithmetic of numbers takes operands of one type, so
+    /// the value is a float when one of its terms is one, or is the value
+    /// of a float elsewhere (`(thickness * font_size).max(1.0)`: `max`
+    /// with a float literal is `f32::max`).
+    fn float_by_use(&self, v: ValueId) -> bool {
+        let f = self.f;
+        let arithmetic = |x: ValueId| {
+            matches!(
+                self.op(x),
+                Op::Binary(BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div, ..)
+            )
+        };
+        // A sum or product that a float-only call receives, or with a
+        // float operand.
+        let float_result = |u: ValueId| {
+            let Op::Binary(_, a, b) = *self.op(u) else {
+                return false;
+            };
+            let scalar_float = |x: ValueId| {
+                let t = f.values[x].ty;
+                t.is_float() && t.width == 1
+            };
+            scalar_float(u)
+                || scalar_float(a)
+                || scalar_float(b)
+                || self.facts.users[u]
+                    .iter()
+                    .any(|&c| match (self.effect(c), self.op(c)) {
+                        (Some(Effect::Max | Effect::Min | Effect::Clamp), Op::Call(_, args)) => {
+                            args.first() == Some(&u)
+                                && args[1..]
+                                    .iter()
+                                    .any(|&x| matches!(self.op(x), Op::Const(_)) && scalar_float(x))
+                        }
+                        _ => false,
+                    })
+        };
+        let mut stack = vec![(v, 0)];
+        while let Some((t, depth)) = stack.pop() {
+            if depth > 6 {
+                continue;
+            }
+            if f.values[t].ty.is_float() {
+                return true;
+            }
+            match *self.op(t) {
+                Op::Use(x) | Op::Unary(UnOp::Neg, x) => stack.push((x, depth + 1)),
+                Op::Binary(BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div, a, b) => {
+                    stack.extend([(a, depth + 1), (b, depth + 1)])
+                }
+                _ => {
+                    // Every read of this term: one in a float's sum.
+                    let reads = self.facts.users[t]
+                        .iter()
+                        .copied()
+                        .filter(|&r| matches!(self.op(r), Op::Use(_)));
+                    let found = std::iter::once(t).chain(reads).any(|r| {
+                        self.facts.users[r]
+                            .iter()
+                            .any(|&u| arithmetic(u) && float_result(u))
+                    });
+                    if found {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
     /// The call `v` (or a sum of it: `x as i32 + left`) is a signed
-    /// drawing position of, and the argument.
-    fn signed_position_use(&self, v: ValueId, depth: usize) -> Option<(ValueId, ValueId)> {
+    /// drawing position of, the argument, and for a callee of the file,
+    /// the parameters that make it one.
+    fn signed_position_use(
+        &self,
+        callees: &Callees,
+        v: ValueId,
+        depth: usize,
+    ) -> Option<(ValueId, ValueId, Option<Evidence>)> {
         if depth > 4 {
             return None;
         }
         self.facts.users[v].iter().find_map(|&u| match self.op(u) {
             Op::Use(_) | Op::Binary(BinOp::Add | BinOp::Sub, ..) => {
-                self.signed_position_use(u, depth + 1)
+                self.signed_position_use(callees, u, depth + 1)
             }
             Op::Call(callee, args) => {
                 let at = args.iter().position(|a| *a == v)?;
-                crate::api::signed_position_args(callee)
-                    .contains(&at)
-                    .then_some((u, v))
+                if crate::api::signed_position_args(callee).contains(&at) {
+                    return Some((u, v, None));
+                }
+                let g = self.local_callee(u)?;
+                let callee = callees.m.functions.get(g)?;
+                if matches!(self.op(u), Op::Call(Callee::Method(_), _))
+                    && callee.params.first().is_none_or(|p| p.name != "self")
+                {
+                    return None;
+                }
+                rectangle_position(&callee.params, at, &callee.name).map(|e| (u, v, Some(e)))
             }
             _ => None,
         })
@@ -604,7 +733,13 @@ impl Q<'_> {
     /// WGSL `let` operand's span is its definition, so only a span inside
     /// the cast is edited.
     fn floor_fix(&self, cast: ValueId, operand: ValueId, plan: FixPlan) -> Option<FixPlan> {
-        if !self.f.values[operand].ty.is_float() {
+        self.floor_fix_of(cast, plan, self.f.values[operand].ty.is_float())
+    }
+
+    /// [`Self::floor_fix`] of an operand that is a float (`float`) by its
+    /// type or its uses.
+    fn floor_fix_of(&self, cast: ValueId, plan: FixPlan, float: bool) -> Option<FixPlan> {
+        if !float {
             return None;
         }
         match plan {

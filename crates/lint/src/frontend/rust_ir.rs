@@ -1,7 +1,9 @@
 //! syn → the dataflow IR of `halfpixel-flow`.
 //!
-//! Every `fn` item, method and trait default method becomes an IR function;
-//! closures are lowered inline where they are written. Locals are SSA
+//! Every `fn` item, method and trait default method becomes an IR function,
+//! and so does a trait method declared without a body (its parameters
+//! only, named `Trait::m`: what its callers pass is all it says); closures
+//! are lowered inline where they are written. Locals are SSA
 //! variables (`let mut`, `+=`, shadowing and assignments in branches all
 //! become values and phis); local tuple and struct literals are read back
 //! field by field; paths are resolved through the file's `use` items, so
@@ -28,11 +30,14 @@ pub fn lower_file(file: &syn::File, offset: usize) -> Module {
 
 /// What a function sees of the rest of its file: the paths `use` items
 /// name, and the file's functions by name (the last of a name wins; a
-/// function of an inherent `impl T` is named `T::f`).
+/// function of an inherent `impl T` is named `T::f`, a trait method
+/// declared without a body `Trait::f`).
 #[derive(Default)]
 pub struct FileScope {
     uses: HashMap<String, String>,
     fns: HashMap<String, usize>,
+    /// The functions named `T::m` by `m`, when one alone has that name.
+    methods: HashMap<String, Option<usize>>,
     /// The names looked up among `fns`, in order.
     looked_up: std::cell::RefCell<Vec<String>>,
 }
@@ -41,6 +46,15 @@ impl FileScope {
     /// `uses` as [`use_entries`] lists them (later ones win), `fns` in the
     /// order of the module's functions.
     pub fn new(uses: impl IntoIterator<Item = (String, String)>, fns: &[String]) -> Self {
+        let mut methods: HashMap<String, Option<usize>> = HashMap::new();
+        for (i, n) in fns.iter().enumerate() {
+            if let Some((_, m)) = n.rsplit_once("::") {
+                methods
+                    .entry(m.to_string())
+                    .and_modify(|found| *found = None)
+                    .or_insert(Some(i));
+            }
+        }
         FileScope {
             uses: uses.into_iter().collect(),
             fns: fns
@@ -48,13 +62,27 @@ impl FileScope {
                 .enumerate()
                 .map(|(i, n)| (n.clone(), i))
                 .collect(),
+            methods,
             looked_up: Default::default(),
         }
     }
 
-    /// The function a call of `name` calls, without recording the lookup.
+    /// The function a call of `name` calls, without recording the lookup
+    /// (`.m`: the method [`FileScope::method`] finds).
     pub fn function(&self, name: &str) -> Option<usize> {
-        self.fns.get(name).copied()
+        match name.strip_prefix('.') {
+            Some(m) => self.methods.get(m).copied().flatten(),
+            None => self.fns.get(name).copied(),
+        }
+    }
+
+    /// `recv.m(…)` of a receiver of unknown type: the one method of the
+    /// file's inherent `impl`s and trait declarations named `m`, if there
+    /// is one (the lookup is recorded, so the incremental lint groups the
+    /// caller with it).
+    fn method(&self, name: &str) -> Option<usize> {
+        self.looked_up.borrow_mut().push(format!(".{name}"));
+        self.methods.get(name).copied().flatten()
     }
 
     fn local_fn(&self, name: &str) -> Option<usize> {
@@ -150,7 +178,7 @@ pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &m
                 }
             }
         }
-        let result = l.block_expr(body);
+        let result = body.and_then(|body| l.block_expr(body));
         let end = l.block;
         l.b.terminate(end, Terminator::Return(result));
         module.functions.push(l.b.finish());
@@ -159,10 +187,12 @@ pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &m
 
 struct Item<'a> {
     name: String,
-    /// The type of the inherent `impl` the function is in.
+    /// The type of the inherent `impl` the function is in, or the trait
+    /// that declares it without a body.
     owner: Option<String>,
     sig: &'a syn::Signature,
-    body: &'a syn::Block,
+    /// `None`: a trait method declared without a body.
+    body: Option<&'a syn::Block>,
 }
 
 #[derive(Default)]
@@ -170,10 +200,17 @@ struct Collector<'f> {
     items: Vec<Item<'f>>,
     /// The self type of the inherent `impl` being visited.
     owner: Option<String>,
+    /// The trait being visited.
+    in_trait: Option<String>,
 }
 
 impl<'f> Collector<'f> {
-    fn push(&mut self, sig: &'f syn::Signature, body: &'f syn::Block, owner: Option<String>) {
+    fn push(
+        &mut self,
+        sig: &'f syn::Signature,
+        body: Option<&'f syn::Block>,
+        owner: Option<String>,
+    ) {
         self.items.push(Item {
             name: sig.ident.to_string(),
             owner,
@@ -185,10 +222,17 @@ impl<'f> Collector<'f> {
 
 impl<'f> Visit<'f> for Collector<'f> {
     fn visit_item_fn(&mut self, f: &'f syn::ItemFn) {
-        self.push(&f.sig, &f.block, None);
+        self.push(&f.sig, Some(&f.block), None);
         let owner = self.owner.take();
+        let in_trait = self.in_trait.take();
         syn::visit::visit_item_fn(self, f);
         self.owner = owner;
+        self.in_trait = in_trait;
+    }
+    fn visit_item_trait(&mut self, t: &'f syn::ItemTrait) {
+        let outer = self.in_trait.replace(t.ident.to_string());
+        syn::visit::visit_item_trait(self, t);
+        self.in_trait = outer;
     }
     fn visit_item_impl(&mut self, i: &'f syn::ItemImpl) {
         let owner = match (&i.trait_, &*i.self_ty) {
@@ -202,16 +246,27 @@ impl<'f> Visit<'f> for Collector<'f> {
         self.owner = outer;
     }
     fn visit_impl_item_fn(&mut self, f: &'f syn::ImplItemFn) {
-        self.push(&f.sig, &f.block, self.owner.clone());
+        self.push(&f.sig, Some(&f.block), self.owner.clone());
         let owner = self.owner.take();
+        let in_trait = self.in_trait.take();
         syn::visit::visit_impl_item_fn(self, f);
         self.owner = owner;
+        self.in_trait = in_trait;
     }
     fn visit_trait_item_fn(&mut self, f: &'f syn::TraitItemFn) {
-        if let Some(b) = &f.default {
-            self.push(&f.sig, b, None);
+        match &f.default {
+            Some(b) => self.push(&f.sig, Some(b), None),
+            // Only a method: a bodiless `fn` with no receiver is no
+            // function anything resolves a method call to.
+            None if matches!(f.sig.inputs.first(), Some(syn::FnArg::Receiver(_))) => {
+                let owner = self.in_trait.clone();
+                self.push(&f.sig, None, owner);
+            }
+            None => {}
         }
+        let in_trait = self.in_trait.take();
         syn::visit::visit_trait_item_fn(self, f);
+        self.in_trait = in_trait;
     }
 }
 
@@ -1114,7 +1169,13 @@ impl Lowerer<'_> {
             return self.field(recv, &name, span);
         }
         let ty = halfpixel_flow::api::method_type(&name, recv_ty, turbofish);
-        let target = self.self_method(&m.receiver, &name);
+        let target =
+            self.self_method(&m.receiver, &name).or_else(
+                || match halfpixel_flow::api::method_effect(&name) {
+                    None => self.scope.method(&name),
+                    Some(_) => None,
+                },
+            );
         let call = self.push(Op::Call(Callee::Method(name), args), ty, span);
         if let Some(target) = target {
             self.b.resolve_self_method(call, target);
