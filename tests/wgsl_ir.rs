@@ -386,8 +386,9 @@ fn embedded_spans_are_shifted() {
     assert_eq!(&rust[f.params[0].span.start..f.params[0].span.end], "p");
 }
 
-/// Imported functions are not lowered; calls of them are paths. naga_oil
-/// directives are blanked without moving the user's spans.
+/// Imported functions are not lowered; calls of them are paths, the
+/// import path however the file names the function. naga_oil directives
+/// are blanked without moving the user's spans.
 #[test]
 fn imported_functions_are_paths() {
     let mut lib = ShaderLibrary::new();
@@ -412,8 +413,8 @@ fn imported_functions_are_paths() {
     assert_eq!(
         calls,
         [
-            (&Callee::Path("texel".into()), "texel(p.xy)"),
-            (&Callee::Path("u::texel".into()), "u::texel(p.xy)")
+            (&Callee::Path("my::util::texel".into()), "texel(p.xy)"),
+            (&Callee::Path("my::util::texel".into()), "u::texel(p.xy)")
         ]
     );
 }

@@ -45,7 +45,7 @@ mod lower;
 pub mod preprocess;
 mod statements;
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 
 pub use library::ShaderLibrary;
 
@@ -873,7 +873,7 @@ fn merge_functions(model: &mut Model, more: Model) {
 /// configuration's functions go to the added copy, or else to the function
 /// of that name already there.
 fn merge_flow(flow: &mut flow::Module, more: flow::Module) {
-    use std::collections::{HashMap, HashSet};
+    use std::collections::HashSet;
     let mut seen: HashMap<String, Vec<HashSet<flow::Span>>> = HashMap::new();
     for f in &flow.functions {
         seen.entry(f.name.clone())
@@ -947,6 +947,42 @@ fn merge_flow(flow: &mut flow::Module, more: flow::Module) {
     flow.functions.extend(added);
 }
 
+/// The import path (`bevy_pbr::utils::sample_disk`) of each function the
+/// resolver appended from a module with a `#define_import_path`, by its
+/// name in the composed module (canonical, or the copy under the name the
+/// file writes).
+fn import_paths(
+    module: &naga::Module,
+    offset: usize,
+    composed: &library::Composed,
+) -> HashMap<String, String> {
+    let mut out = HashMap::new();
+    for (h, fun) in module.functions.iter() {
+        let Some(name) = &fun.name else {
+            continue;
+        };
+        let start = module.functions.get_span(h).to_range().or_else(|| {
+            fun.expressions
+                .iter()
+                .find_map(|(e, _)| fun.expressions.get_span(e).to_range())
+        });
+        let Some(at) = start.and_then(|r| r.start.checked_sub(offset)) else {
+            continue;
+        };
+        if at < composed.limit {
+            continue;
+        }
+        let found = composed
+            .appended
+            .iter()
+            .find(|(range, key, _)| range.contains(&at) && !key.starts_with("file:"));
+        if let Some((_, key, item)) = found {
+            out.insert(name.clone(), format!("{key}::{item}"));
+        }
+    }
+    out
+}
+
 fn lower_parsed(
     module: &naga::Module,
     full: &str,
@@ -971,7 +1007,14 @@ fn lower_parsed(
     };
     let limit = composed.limit;
     let functions = lower::lower_module(module, info.as_ref(), full, offset, offset + limit);
-    let flow = ir::lower_module(module, info.as_ref(), full, offset, offset + limit);
+    let flow = ir::lower_module(
+        module,
+        info.as_ref(),
+        full,
+        offset,
+        offset + limit,
+        &import_paths(module, offset, composed),
+    );
     let mut model = Model { functions };
     // Spans into the user's text; nothing may point past it.
     let fix = |s: Span| {

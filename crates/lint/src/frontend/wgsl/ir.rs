@@ -41,14 +41,17 @@ use super::lower::{extend_to_args, is_ident_byte, math_name};
 /// user's part of the composed text, `text[lo..limit]` (what follows
 /// `limit` is appended by the import resolver; what precedes `lo` is a
 /// prefix of `enable` directives). Calls of functions that are not lowered
-/// (imported ones) are `Callee::Path` of their name as written
-/// (`texel`, `u::texel`).
+/// (imported ones) are `Callee::Path` of their import path, from
+/// `imported` (naga's name of the appended function → `module::item`:
+/// `bevy_pbr::utils::rand_f` however the file names it), else of their
+/// name as written (`texel`, `u::texel`).
 pub fn lower_module(
     module: &Module,
     info: Option<&naga::valid::ModuleInfo>,
     text: &str,
     lo: usize,
     limit: usize,
+    imported: &HashMap<String, String>,
 ) -> ir::Module {
     let fn_spans = FnSpans::new(text, lo, limit);
     let user = |fun: &naga::Function, name: &str| match fun
@@ -90,6 +93,7 @@ pub fn lower_module(
                 limit,
                 ids: &ids,
                 fn_spans: &fn_spans,
+                imported,
             };
             Lowerer::run(&ctx, fun, fun_info, name, stage)
         })
@@ -198,6 +202,7 @@ struct Ctx<'a> {
     limit: usize,
     ids: &'a HashMap<Handle<naga::Function>, FunctionId>,
     fn_spans: &'a FnSpans<'a>,
+    imported: &'a HashMap<String, String>,
 }
 
 fn scalar_of(kind: naga::ScalarKind) -> Scalar {
@@ -1404,14 +1409,17 @@ impl<'a> Lowerer<'a> {
                 let args: Vec<ValueId> = arguments.iter().map(|&a| self.value(a)).collect();
                 let callee = match self.ctx.ids.get(function) {
                     Some(&id) => Callee::Local(id),
-                    // The import resolver names `a::f` `a__f`.
-                    None => Callee::Path(
-                        self.ctx.module.functions[*function]
+                    None => {
+                        let name = self.ctx.module.functions[*function]
                             .name
                             .as_deref()
-                            .unwrap_or_default()
-                            .replace("__", "::"),
-                    ),
+                            .unwrap_or_default();
+                        // The import resolver names `a::f` `a__f`.
+                        Callee::Path(match self.ctx.imported.get(name) {
+                            Some(path) => path.clone(),
+                            None => name.replace("__", "::"),
+                        })
+                    }
                 };
                 let ty = result.map_or(Ty::UNKNOWN, |r| self.ty(r));
                 let v = self.push(Op::Call(callee, args), ty, span);
