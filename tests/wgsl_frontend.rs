@@ -570,3 +570,57 @@ fn a_rejected_statement_that_writes_a_local_is_not_left_out() {
     let l = lower(text);
     assert!(!l.analysed, "{:?}", l.depth);
 }
+
+/// Imported functions are named by their import path however the file
+/// names them, so the API table knows bevy_pbr's samplers: a neighbour
+/// picked by `sample_disk` around a pixel's corner and truncated is
+/// reported, one picked around its center is not.
+#[test]
+fn imported_samplers_are_known_by_import_path() {
+    let mut lib = wgsl::ShaderLibrary::new();
+    lib.add(
+        "bevy_pbr/utils.wgsl",
+        "#define_import_path bevy_pbr::utils\n\
+         fn rand_f(state: ptr<function, u32>) -> f32 {\n    *state = *state * 1664525u + 1013904223u;\n    return f32(*state >> 8u) / 16777216.0;\n}\n\
+         fn sample_disk(radius: f32, state: ptr<function, u32>) -> vec2<f32> {\n    let angle = rand_f(state) * 6.2831853;\n    return vec2(cos(angle), sin(angle)) * sqrt(rand_f(state)) * radius;\n}\n",
+    );
+    let text = "#import bevy_pbr::utils::{rand_f, sample_disk}\n\
+                #import bevy_pbr::utils as u\n\
+                @group(0) @binding(0) var history: texture_2d<f32>;\n\
+                fn pick(pixel: vec2<u32>, radius: f32, rng: ptr<function, u32>) -> vec2<u32> {\n    \
+                    let corner = vec2<u32>(max(vec2<f32>(pixel) + sample_disk(radius, rng), vec2(0.0)));\n    \
+                    let center = vec2<u32>(vec2<f32>(pixel) + 0.5 + u::sample_disk(radius, rng));\n    \
+                    return corner + center;\n}\n\
+                @compute @workgroup_size(8, 8)\n\
+                fn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    \
+                    var rng = gid.x * 7u + gid.y;\n    \
+                    let texel = textureLoad(history, pick(gid.xy, 3.0, &rng), 0);\n}\n";
+    let source = SourceFile::new("a.wgsl", Language::Wgsl, text);
+    let r = halfpixel::lint_with(&source, &halfpixel::RuleFilter::default(), &lib);
+    assert!(r.problems.is_empty(), "{:?}", r.problems);
+    assert_eq!(
+        finding_lines(text, &r),
+        [(5, "corner-centered-jitter")],
+        "{:?}",
+        r.diagnostics
+    );
+    let l = lower_in(&lib, "a.wgsl", text);
+    let paths: Vec<&str> = l.flow.functions[0]
+        .values
+        .iter()
+        .filter_map(|v| match &v.op {
+            halfpixel_flow::ir::Op::Call(halfpixel_flow::ir::Callee::Path(p), _) => {
+                Some(p.as_str())
+            }
+            _ => None,
+        })
+        .filter(|p| p.contains("sample_disk"))
+        .collect();
+    assert_eq!(
+        paths,
+        [
+            "bevy_pbr::utils::sample_disk",
+            "bevy_pbr::utils::sample_disk"
+        ]
+    );
+}

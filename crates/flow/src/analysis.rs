@@ -1271,6 +1271,12 @@ impl Analyzer<'_> {
                 None => Fact::Unknown,
             },
             Some(Effect::RandomUnit) => Fact::Random { lo: 0.0, hi: 1.0 },
+            // A disk of a constant radius; any other has mean 0 too, which
+            // the queries ask of the call itself.
+            Some(Effect::RandomDisk) => match arg(0).and_then(|r| self.const_of(r)) {
+                Some(r) if r > 0.0 => Fact::Random { lo: -r, hi: r },
+                _ => Fact::Unknown,
+            },
             Some(Effect::RandomRange) => {
                 let range = if matches!(callee, Callee::Method(_)) {
                     arg(1)

@@ -48,6 +48,10 @@ pub enum Effect {
     RandomUnit,
     /// `rng.gen_range(lo..hi)`.
     RandomRange,
+    /// A uniform random point of the disk whose radius is the first
+    /// argument, around the origin: each component has mean 0 and lies
+    /// in `[-r, r]` (bevy_pbr's `sample_disk(r, rng)`).
+    RandomDisk,
     /// A vector constructor (`Vec2::new`, `vec2`, `vec2<f32>`).
     VectorNew,
     /// `Vec2::splat(v)`.
@@ -162,6 +166,13 @@ const PATHS: &[(&str, Effect)] = &[
     ("random", Effect::RandomUnit),
     ("fastrand::f32", Effect::RandomUnit),
     ("fastrand::f64", Effect::RandomUnit),
+    // bevy_pbr's shader utilities, reached through naga_oil `#import`s
+    // (the front end names them by import path): `rand_f` and
+    // `rand_vec2f` in `[0, 1]`, `sample_disk(r, rng)` in the disk of
+    // radius `r`.
+    ("bevy_pbr::utils::rand_f", Effect::RandomUnit),
+    ("bevy_pbr::utils::rand_vec2f", Effect::RandomUnit),
+    ("bevy_pbr::utils::sample_disk", Effect::RandomDisk),
     ("Vec2::new", Effect::VectorNew),
     ("Vec3::new", Effect::VectorNew),
     ("DVec2::new", Effect::VectorNew),

@@ -1,7 +1,9 @@
 //! `corner-centered-jitter`: a pixel index plus a random offset of mean 0
 //! (`rand() - 0.5`, `gen_range(-0.5..0.5)`, a helper's `[-0.5, 0.5)`
 //! sample) normalized by its extent: the samples straddle the pixel's
-//! corner.
+//! corner; or truncated back to a pixel (`vec2<u32>(vec2<f32>(id) +
+//! sample_disk(r, rng))`): the neighbours picked lean half a pixel toward
+//! the origin.
 
 use super::{Finding, FixPlan, Q};
 use crate::analysis::{strip_use, ModuleFacts};
@@ -9,13 +11,17 @@ use crate::facts::{Evidence, Fact, Index, Offset};
 use crate::ir::*;
 
 /// `corner-centered-jitter`: an index whose random offset has mean 0,
-/// divided by the index's extent.
+/// divided by the index's extent, or truncated to a pixel index.
 pub fn corner_centered_jitter(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
     let mut out = Vec::new();
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
         for block in &f.blocks {
             for &v in &block.values {
+                if let Some(finding) = q.truncated_jitter(v) {
+                    out.push(finding);
+                    continue;
+                }
                 let Some(c) = q.jittered_sample(v) else {
                     continue;
                 };
@@ -55,6 +61,147 @@ struct Jittered {
 }
 
 impl Q<'_> {
+    /// `vec2<u32>(vec2<f32>(id) + sample_disk(r, rng))`, `(x as f32 +
+    /// rng.gen_range(-2.0..2.0)) as u32`: a pixel index the code proves
+    /// (an invocation id, a loop over an image, through the parameters
+    /// every caller passes) converted to float, a random offset of mean 0
+    /// added (a library draw, or a disk of any radius), and the sum
+    /// truncated or floored back to a pixel (through a clamp to the
+    /// image). `floor(i + d)` has mean `i - 0.5`: the picks lean half a
+    /// pixel toward the origin. The fix adds the half to the index.
+    fn truncated_jitter(&self, v: ValueId) -> Option<Finding> {
+        let f = self.f;
+        let Op::Cast(x) = *self.op(v) else {
+            return None;
+        };
+        if !f.values[v].ty.is_int() || !f.values[x].ty.is_float() {
+            return None;
+        }
+        let (sum, floored) = self.before_truncation(x)?;
+        let Op::Binary(op @ (BinOp::Add | BinOp::Sub), a, b) = *self.op(sum) else {
+            return None;
+        };
+        // The index operand and the sample: `i + d`, `d + i`, `i - d`.
+        let disk = |x: ValueId| {
+            let x = strip_use(f, x);
+            (self.effect(x) == Some(crate::api::Effect::RandomDisk)).then_some(x)
+        };
+        let zero_mean = |x: ValueId| match self.facts.facts[strip_use(f, x)] {
+            Fact::Random { lo, hi } => hi > lo && (lo + hi).abs() < MEAN_TOLERANCE,
+            _ => false,
+        };
+        let centerless = |x: ValueId| match &self.facts.facts[x] {
+            Fact::Index(i) if i.float && i.offset == Offset::Exact(0.0) && self.is_pixel(i) => {
+                Some(i.clone())
+            }
+            _ => None,
+        };
+        let mut pairs = vec![(a, b)];
+        if op == BinOp::Add {
+            pairs.push((b, a));
+        }
+        let by_terms = pairs.into_iter().find_map(|(i, d)| {
+            let index = centerless(i)?;
+            let sample = disk(d).or_else(|| zero_mean(d).then(|| strip_use(f, d)))?;
+            Some((i, sample, index))
+        });
+        // `x as f32 + rand() - 0.5`: the sum is the index, offset by mean 0.
+        let (operand, sample, index) = match by_terms {
+            Some(found) => found,
+            None => {
+                let Fact::Index(i) = &self.facts.facts[sum] else {
+                    return None;
+                };
+                let Offset::Random { lo, hi } = i.offset else {
+                    return None;
+                };
+                if !(hi > lo && (lo + hi).abs() < MEAN_TOLERANCE && i.float && self.is_pixel(i)) {
+                    return None;
+                }
+                let operand = self.centerless_index(sum, 0)?;
+                let sample = self.random_term(sum, 0)?;
+                (operand, sample, i.clone())
+            }
+        };
+        // An integer offset picks a neighbour whole: no half is lost.
+        if f.values[sample].ty.is_int() {
+            return None;
+        }
+        let name = self.name(&index);
+        let mut labels = self.labels(&index);
+        labels.push(Evidence {
+            span: f.values[sample].span,
+            message: "a random offset of mean 0 here".to_string(),
+        });
+        labels.push(Evidence {
+            span: f.values[operand].span,
+            message: "added to the pixel index here, which has no center offset".to_string(),
+        });
+        labels.push(Evidence {
+            span: f.values[v].span,
+            message: format!(
+                "{} to a pixel here",
+                if floored { "floored" } else { "truncated" }
+            ),
+        });
+        let primary = f.values[sum].span;
+        let target = f.values[operand].span;
+        Some(Finding {
+            rule: "corner-centered-jitter",
+            message: format!(
+                "random offset of mean 0 around the corner of pixel `{name}` is truncated to a pixel"
+            ),
+            primary,
+            primary_label: format!(
+                "`{name} + d` with `d` of mean 0 truncates to `{name} - 0.5` on average"
+            ),
+            labels,
+            notes: vec![format!(
+                "pixel `{name}` covers `[{name}, {name} + 1)`: an offset of mean 0 from `{name}` is centered on its corner, so the pixels picked lean half a pixel up and left (toward lower indices); from its center, `{name} + 0.5`, they spread evenly"
+            )],
+            fix: match self.minus_half_in_sum(sum, 0) {
+                // `x + rand() - 0.5`: the half that moved it goes.
+                Some((minus, keep, _)) => {
+                    let (minus, keep) = (f.values[minus].span, f.values[keep].span);
+                    primary.contains(minus).then(|| FixPlan::DropOffset {
+                        parts: vec![(minus, keep)],
+                    })
+                }
+                None => primary
+                    .contains(target)
+                    .then_some(FixPlan::AddHalf { target }),
+            },
+            fix_is_safe: true,
+        })
+    }
+
+    /// The value truncated by a conversion `x` (through `floor`, `trunc`
+    /// and a clamp or bound: truncation and floor agree above zero), and
+    /// whether it was floored.
+    fn before_truncation(&self, x: ValueId) -> Option<(ValueId, bool)> {
+        use crate::api::Effect;
+        let mut v = x;
+        let mut floored = false;
+        for _ in 0..6 {
+            v = strip_use(self.f, v);
+            match (self.effect(v), self.op(v)) {
+                (Some(e @ (Effect::Floor | Effect::Trunc)), Op::Call(_, args))
+                    if args.len() == 1 =>
+                {
+                    floored |= e == Effect::Floor;
+                    v = args[0];
+                }
+                (Some(Effect::Clamp), Op::Call(_, args)) if args.len() == 3 => v = args[0],
+                (Some(Effect::Max | Effect::Min), Op::Call(_, args)) if args.len() == 2 => {
+                    v = args[0]
+                }
+                (_, Op::Binary(BinOp::Add | BinOp::Sub, ..)) => return Some((v, floored)),
+                _ => return None,
+            }
+        }
+        None
+    }
+
     /// `v` divides a jittered pixel index by its extent: the extent the
     /// index runs over (an image dimension, or a loop bound where the
     /// index and the extent are named like a pixel coordinate and its
