@@ -475,7 +475,7 @@ fn random_edits_of_the_shader_corpus_agree() {
     files.sort();
     assert!(files.len() > 10, "{files:?}");
     let mut rng = Lcg(11);
-    let mut kept = 0;
+    let (mut kept, mut relowered) = (0, 0);
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
         let mut texts = vec![text.clone()];
@@ -499,6 +499,99 @@ fn random_edits_of_the_shader_corpus_agree() {
             .filter_map(|c| c.1)
             .map(|r| r.kept)
             .sum::<usize>();
+        let all = counts.iter().filter_map(|c| c.1).map(|r| r.lowered).max();
+        relowered += counts
+            .iter()
+            .filter_map(|c| c.1)
+            .filter(|r| Some(r.lowered) < all)
+            .count();
     }
     assert!(kept > 0, "no group was ever kept");
+    assert!(relowered > 0, "no group was ever lowered alone");
+}
+
+/// The functions naga lowered at each step.
+fn lowered(counts: &[(usize, Option<Reuse>)]) -> Vec<usize> {
+    counts
+        .iter()
+        .map(|c| c.1.map_or(0, |r| r.lowered))
+        .collect()
+}
+
+#[test]
+fn an_edited_shader_function_is_relowered_alone_and_agrees() {
+    // Groups: {center, tone, main}, {norm, frag}, {quiet}.
+    let all = 6;
+    let mut t = vec![SHADER.to_string()];
+    // 1, 2: inside `tone`, inside `quiet` (a line more): their groups only.
+    step(&mut t, |s| s.replace("* 1.0;", "* 1.25;"));
+    step(&mut t, |s| {
+        s.replace(
+            "fn quiet(x: u32, w: u32) -> f32 {",
+            "fn quiet(x: u32, w: u32) -> f32 {\n    let unused = 0u;\n",
+        )
+    });
+    // 3, 4: a call of a function of another group joins them (whole),
+    // and goes (the joined group, which splits).
+    step(&mut t, |s| {
+        s.replace("let q = p.xy + 0.5;", "let q = p.xy + 0.5 + quiet(1u, 2u);")
+    });
+    step(&mut t, |s| {
+        s.replace("let q = p.xy + 0.5 + quiet(1u, 2u);", "let q = p.xy + 0.5;")
+    });
+    // 5, 6: `main` stops calling `tone` (its group splits), then calls it
+    // again (it is in another group now: whole).
+    step(&mut t, |s| s.replace("tone(c.rgb, 1.0) * u", "c.rgb * u"));
+    step(&mut t, |s| s.replace("c.rgb * u", "tone(c.rgb, 1.0) * u"));
+    // 7, 8: a type error (whole: a problem), fixed (whole: nothing kept).
+    step(&mut t, |s| {
+        s.replace("return f32(i) + 0.5;", "return i + 0.5;")
+    });
+    step(&mut t, |s| {
+        s.replace("return i + 0.5;", "return f32(i) + 0.5;")
+    });
+    // 9-12: a comment naming a function, a block comment, a rename, an
+    // attribute between functions: whole.
+    step(&mut t, |s| {
+        s.replace("let m = max(", "// fn norm\n    let m = max(")
+    });
+    step(&mut t, |s| s.replace("// fn norm\n", "/* x */\n"));
+    step(&mut t, |s| {
+        s.replace("/* x */\n", "")
+            .replace("fn quiet(", "fn quiet2(")
+    });
+    step(&mut t, |s| {
+        s.replace("@workgroup_size(8, 8)", "@workgroup_size(8, 4)")
+    });
+    // 13, 14: a suppression inside a function, its finding moved; a local
+    // named as another group's function (whole, to be safe).
+    step(&mut t, |s| {
+        s.replace(
+            "    let q = p.xy + 0.5;",
+            "    // halfpixel: allow(missing-half-offset)\n    let q = p.xy + 0.5;",
+        )
+    });
+    step(&mut t, |s| {
+        s.replace("let u = center(", "let quiet2 = 1.0;\n    let u = center(")
+    });
+    // 15: back inside `tone`.
+    step(&mut t, |s| s.replace("* 1.25;", "* 1.0;"));
+    let counts = check_sequence("shader.wgsl", &t, &RuleFilter::default());
+    assert_eq!(
+        lowered(&counts),
+        [all, 3, 1, all, 3, 3, all, 0, all, all, all, all, all, 2, all, 3],
+        "{counts:?}"
+    );
+    // The split group is linted as two.
+    assert_eq!(
+        counts[5].1.map(|r| (r.linted, r.kept)),
+        Some((2, 2)),
+        "{counts:?}"
+    );
+    // A byte-order mark, and a file of many functions.
+    let bom = format!("\u{feff}{SHADER}");
+    let mut t = vec![bom];
+    step(&mut t, |s| s.replace("* 1.0;", "* 1.25;\n\n"));
+    let counts = check_sequence("bom.wgsl", &t, &RuleFilter::default());
+    assert_eq!(lowered(&counts), [all, 3], "{counts:?}");
 }

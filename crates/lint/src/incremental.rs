@@ -17,7 +17,8 @@
 //! their spans moved with their parts; the rest (sorting, suppressions,
 //! levels) is redone for the whole file. Anything else — a part that does
 //! not parse alone, inner attributes after the first part, WGSL embedded in
-//! Rust, a WGSL file — is linted whole. The result always equals
+//! Rust — is linted whole. A WGSL file is cut by its functions instead
+//! ([`Incremental::lint_shader`]). The result always equals
 //! [`crate::lint_with`]'s (`tests/incremental.rs` checks it edit by edit).
 
 use std::collections::{BTreeSet, HashMap};
@@ -50,6 +51,10 @@ pub struct Reuse {
     pub kept: usize,
     /// Groups linted anew.
     pub linted: usize,
+    /// For a shader: how many of its functions naga parsed, validated and
+    /// lowered again (all of them, unless an edit inside one function let
+    /// only its group be re-lowered).
+    pub lowered: usize,
 }
 
 /// What every group's findings depend on besides its own text.
@@ -340,6 +345,19 @@ struct KeptShader {
     spans: Vec<Span>,
     texts: Vec<Rc<str>>,
     groups: HashMap<Vec<Rc<str>>, Vec<Diagnostic>>,
+    /// What lets an edit inside one function re-lower only its group
+    /// ([`Incremental::relower_shader_group`]); `None` for a shader with
+    /// `#ifdef`/`#if` branches.
+    layout: Option<ShaderLayout>,
+}
+
+/// A shader linted by groups, as the last lint read it.
+struct ShaderLayout {
+    text: String,
+    /// The functions' names, in order.
+    names: Vec<String>,
+    /// The groups of functions (indexes in text order), sorted.
+    members: Vec<Vec<usize>>,
 }
 
 /// Everything a shader's function lowers against besides its own text:
@@ -355,11 +373,13 @@ struct Skeleton {
 
 impl Incremental {
     /// A shader is parsed, validated and lowered whole (naga reads whole
-    /// modules); the analysis and rules are redone only for the groups of
-    /// functions (joined by calls) whose texts changed, when nothing else
-    /// did: the text between the functions and what naga parsed around the
-    /// file (imported items, stubs). Shaders linted from several
-    /// configurations, or not fully, are analysed whole.
+    /// modules), unless the edit lies inside one function
+    /// ([`Self::relower_shader_group`]); the analysis and rules are redone
+    /// only for the groups of functions (joined by calls) whose texts
+    /// changed, when nothing else did: the text between the functions and
+    /// what naga parsed around the file (imported items, stubs). Shaders
+    /// linted from several configurations, or not fully, are analysed
+    /// whole.
     fn lint_shader(
         &mut self,
         source: &SourceFile,
@@ -370,6 +390,9 @@ impl Incremental {
         self.groups.clear();
         self.parts.clear();
         self.scope = None;
+        if let Some(report) = self.relower_shader_group(source, filter, shaders) {
+            return report;
+        }
         let lowered = crate::lower(source, shaders);
         let Some((skeleton, order)) = shader_skeleton(source, filter, &lowered) else {
             self.shader = None;
@@ -412,6 +435,14 @@ impl Incremental {
         }
         let mut members: Vec<Vec<usize>> = members.into_values().collect();
         members.sort();
+        let layout = (lowered.lines.conditional == 0).then(|| ShaderLayout {
+            text: source.text.clone(),
+            names: order
+                .iter()
+                .map(|&f| flow.functions[f].name.clone())
+                .collect(),
+            members: members.clone(),
+        });
         let model_of: HashMap<&str, usize> = lowered
             .model
             .functions
@@ -443,43 +474,369 @@ impl Incremental {
                 }
                 None => {
                     reuse.linted += 1;
-                    let mut model = crate::model::Model::default();
-                    let mut sub = ir::Module::default();
-                    let mut sub_ids = HashMap::new();
-                    for &r in &group {
-                        let f = order[r];
-                        sub_ids.insert(f, sub.functions.len());
-                        sub.functions.push(flow.functions[f].clone());
-                        let name = flow.functions[f].name.as_str();
-                        model
-                            .functions
-                            .push(lowered.model.functions[model_of[name]].clone());
-                    }
-                    for f in &mut sub.functions {
-                        if let Some(parent) = &mut f.parent {
-                            *parent = sub_ids[parent];
-                        }
-                        for v in &mut f.values {
-                            if let Op::Call(Callee::Local(id), _) = &mut v.op {
-                                *id = sub_ids[id];
-                            }
-                        }
-                    }
-                    crate::diagnose(source, filter, &model, &sub)
+                    let fns: Vec<usize> = group.iter().map(|&r| order[r]).collect();
+                    diagnose_shader_group(source, filter, &lowered, &model_of, &fns)
                 }
             };
             diagnostics.extend(found.iter().cloned());
             kept_groups.insert(key, found);
         }
+        reuse.lowered = flow.functions.len();
         self.shader = Some(KeptShader {
             skeleton,
             spans,
             texts,
             groups: kept_groups,
+            layout,
         });
         self.last = Some(reuse);
         crate::report(source, filter, diagnostics, lowered)
     }
+}
+
+impl Incremental {
+    /// The lint of a shader whose last lint was by groups when the edit
+    /// since lies inside one function (its first and last bytes kept): the
+    /// text with every function outside that function's group blanked
+    /// (spaces, line breaks kept, so every offset stays the file's) is
+    /// lowered in place of the whole file, and only that group is
+    /// analysed again. The group's callers and callees are all in it, and
+    /// nothing between the functions can name a function, so naga reads
+    /// the group as it reads it in the whole file; what it finds is taken
+    /// only when it is what the whole file would give: the same context
+    /// (imports, stubs) and depth, no problem, the group's functions with
+    /// their names and spans, none calling a blanked function. The other
+    /// functions were validated by an earlier lint, and nothing of theirs
+    /// changed. `None` when the file must be lowered whole.
+    fn relower_shader_group(
+        &mut self,
+        source: &SourceFile,
+        filter: &RuleFilter,
+        shaders: &ShaderLibrary,
+    ) -> Option<FileReport> {
+        let kept = self.shader.as_ref()?;
+        let layout = kept.layout.as_ref()?;
+        if kept.skeleton.filter != format!("{filter:?}") {
+            return None;
+        }
+        let (old, new) = (layout.text.as_bytes(), source.text.as_bytes());
+        let prefix = old.iter().zip(new).take_while(|(a, b)| a == b).count();
+        let room = old.len().min(new.len()) - prefix;
+        let suffix = old
+            .iter()
+            .rev()
+            .zip(new.iter().rev())
+            .take(room)
+            .take_while(|(a, b)| a == b)
+            .count();
+        let old_end = old.len() - suffix;
+        // The function the edit lies in, strictly.
+        let changed = kept.spans.partition_point(|s| s.end <= prefix);
+        let span = *kept.spans.get(changed)?;
+        if !(span.start < prefix && old_end < span.end) || old == new {
+            return None;
+        }
+        let delta = new.len() as isize - old.len() as isize;
+        let shift = |s: Span| Span::new(s.start, (s.end as isize + delta) as usize);
+        let spans: Vec<Span> = kept
+            .spans
+            .iter()
+            .enumerate()
+            .map(|(i, &s)| match i.cmp(&changed) {
+                std::cmp::Ordering::Less => s,
+                std::cmp::Ordering::Equal => shift(s),
+                std::cmp::Ordering::Greater => {
+                    let at = |p: usize| (p as isize + delta) as usize;
+                    Span::new(at(s.start), at(s.end))
+                }
+            })
+            .collect();
+        let text = source.text.as_str();
+        let body = text.get(spans[changed].start..spans[changed].end)?;
+        // No directive, no block comment (which could reach past the
+        // function), no other `fn` (the first `fn name` of the file gives
+        // a function its span).
+        let fn_at = |t: &str| {
+            let b = t.as_bytes();
+            t.match_indices("fn")
+                .filter(|&(i, _)| {
+                    let before = i > 0 && is_word_byte(b[i - 1]);
+                    let after = b.get(i + 2).is_some_and(|&c| is_word_byte(c));
+                    !before && !after
+                })
+                .count()
+        };
+        let old_body = &*kept.texts[changed];
+        if body.contains(['#'])
+            || old_body.contains('#')
+            || body.contains("/*")
+            || body.contains("*/")
+        {
+            return None;
+        }
+        if !body.starts_with("fn") || fn_at(body) != 1 {
+            return None;
+        }
+        let g = layout.members.iter().position(|m| m.contains(&changed))?;
+        let group = &layout.members[g];
+        // A call of a function outside the group would join groups.
+        let outside: std::collections::HashSet<&str> = layout
+            .names
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| group.binary_search(i).is_err())
+            .map(|(_, n)| n.as_str())
+            .collect();
+        if words(body).any(|w| outside.contains(w)) {
+            return None;
+        }
+        let mut blanked = text.as_bytes().to_vec();
+        for (i, s) in spans.iter().enumerate() {
+            if group.binary_search(&i).is_err() {
+                // With the attributes before it (`@compute`, …).
+                let gap = if i == 0 { 0 } else { spans[i - 1].end };
+                let start = gap + attributes_start(&text[gap..s.start]);
+                for b in &mut blanked[start..s.end] {
+                    if *b != b'\n' && *b != b'\r' {
+                        *b = b' ';
+                    }
+                }
+            }
+        }
+        let reduced = SourceFile::new(
+            source.path.clone(),
+            Language::Wgsl,
+            String::from_utf8(blanked).ok()?,
+        );
+        let lowered = crate::lower(&reduced, shaders);
+        if !lowered.analysed
+            || !lowered.problems.is_empty()
+            || lowered.depth != frontend::Depth::Full
+            || lowered.invalid_shaders > 0
+            || lowered.lines.configurations != 1
+            || lowered.lines.conditional != 0
+            || lowered.context.as_ref() != Some(&kept.skeleton.context)
+        {
+            return None;
+        }
+        // The group's functions, in text order, as the file has them.
+        let flow = &lowered.flow.functions;
+        let mut order: Vec<usize> = (0..flow.len()).collect();
+        order.sort_by_key(|&f| flow[f].span.start);
+        let same = order.len() == group.len()
+            && order.iter().zip(group).all(|(&f, &r)| {
+                let s = flow[f].span;
+                Span::new(s.start, s.end) == spans[r] && flow[f].name == layout.names[r]
+            });
+        let mut model: Vec<&str> = lowered
+            .model
+            .functions
+            .iter()
+            .map(|f| f.name.as_str())
+            .collect();
+        let mut names: Vec<&str> = group.iter().map(|&r| layout.names[r].as_str()).collect();
+        model.sort_unstable();
+        names.sort_unstable();
+        if !same || model != names {
+            return None;
+        }
+        let texts: Vec<Rc<str>> = kept
+            .texts
+            .iter()
+            .enumerate()
+            .map(|(i, t)| {
+                if i == changed {
+                    Rc::from(body)
+                } else {
+                    t.clone()
+                }
+            })
+            .collect();
+        // Everything else moves with its functions.
+        let moved = ShaderRelocation::new(&kept.spans, &kept.texts, &spans, &texts);
+        let mut groups = HashMap::with_capacity(kept.groups.len() + 1);
+        let mut diagnostics = Vec::new();
+        let mut reuse = Reuse {
+            lowered: group.len(),
+            ..Reuse::default()
+        };
+        for (i, m) in layout.members.iter().enumerate() {
+            if i == g {
+                continue;
+            }
+            let key: Vec<Rc<str>> = m.iter().map(|&r| texts[r].clone()).collect();
+            let found = kept
+                .groups
+                .get(&key)?
+                .iter()
+                .map(|d| moved.diagnostic(d))
+                .collect::<Option<Vec<_>>>()?;
+            diagnostics.extend(found.iter().cloned());
+            groups.insert(key, found);
+            reuse.kept += 1;
+        }
+        // The group again, split where the edit removed calls.
+        let rank: HashMap<usize, usize> = order.iter().enumerate().map(|(k, &f)| (f, k)).collect();
+        let mut split = UnionFind::new(order.len());
+        for (f, fun) in flow.iter().enumerate() {
+            if let Some(parent) = fun.parent {
+                split.union(rank[&f], rank[&parent]);
+            }
+            for v in &fun.values {
+                if let Op::Call(Callee::Local(callee), _) = &v.op {
+                    split.union(rank[&f], rank[callee]);
+                }
+            }
+        }
+        let mut parts: HashMap<usize, Vec<usize>> = HashMap::new();
+        for k in 0..order.len() {
+            parts.entry(split.find(k)).or_default().push(k);
+        }
+        let model_of: HashMap<&str, usize> = lowered
+            .model
+            .functions
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (f.name.as_str(), i))
+            .collect();
+        let mut members: Vec<Vec<usize>> = layout
+            .members
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != g)
+            .map(|(_, m)| m.clone())
+            .collect();
+        for part in parts.into_values() {
+            let fns: Vec<usize> = part.iter().map(|&k| order[k]).collect();
+            let found = diagnose_shader_group(source, filter, &lowered, &model_of, &fns);
+            let ranks: Vec<usize> = part.iter().map(|&k| group[k]).collect();
+            let key: Vec<Rc<str>> = ranks.iter().map(|&r| texts[r].clone()).collect();
+            diagnostics.extend(found.iter().cloned());
+            groups.insert(key, found);
+            members.push(ranks);
+            reuse.linted += 1;
+        }
+        members.sort();
+        let kept = self.shader.as_mut()?;
+        kept.spans = spans;
+        kept.texts = texts;
+        kept.groups = groups;
+        let layout = kept.layout.as_mut()?;
+        layout.text.clone_from(&source.text);
+        layout.members = members;
+        self.last = Some(reuse);
+        let whole = frontend::Lowered {
+            analysed: true,
+            statements: frontend::wgsl::statement_spans(text),
+            lines: frontend::wgsl::unconditional_lines(text),
+            ..Default::default()
+        };
+        Some(crate::report(source, filter, diagnostics, whole))
+    }
+}
+
+/// Where the attributes at the end of `gap` (the text before a shader
+/// function) start: `@name` or `@name(…)`, with only blanks and comments
+/// after them; `gap.len()` when there are none.
+fn attributes_start(gap: &str) -> usize {
+    let b = gap.as_bytes();
+    let mut run = None;
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            c if c.is_ascii_whitespace() => i += 1,
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut level = 1;
+                i += 2;
+                while i < b.len() && level > 0 {
+                    if b[i..].starts_with(b"/*") {
+                        level += 1;
+                        i += 2;
+                    } else if b[i..].starts_with(b"*/") {
+                        level -= 1;
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'@' => {
+                run.get_or_insert(i);
+                i += 1;
+                while i < b.len() && (is_word_byte(b[i]) || b[i].is_ascii_whitespace()) {
+                    i += 1;
+                }
+                if b.get(i) == Some(&b'(') {
+                    let mut depth = 0;
+                    while i < b.len() {
+                        match b[i] {
+                            b'(' => depth += 1,
+                            b')' => depth -= 1,
+                            _ => {}
+                        }
+                        i += 1;
+                        if depth == 0 {
+                            break;
+                        }
+                    }
+                }
+            }
+            _ => {
+                run = None;
+                i += 1;
+            }
+        }
+    }
+    run.unwrap_or(gap.len())
+}
+
+fn is_word_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+/// The identifiers (and numbers) of a text.
+fn words(text: &str) -> impl Iterator<Item = &str> {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .filter(|w| !w.is_empty())
+}
+
+/// The findings of the functions `fns` (indexes into `lowered.flow`, in
+/// text order) analysed as a module of their own.
+fn diagnose_shader_group(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    lowered: &frontend::Lowered,
+    model_of: &HashMap<&str, usize>,
+    fns: &[usize],
+) -> Vec<Diagnostic> {
+    let flow = &lowered.flow;
+    let mut model = crate::model::Model::default();
+    let mut sub = ir::Module::default();
+    let mut sub_ids = HashMap::new();
+    for &f in fns {
+        sub_ids.insert(f, sub.functions.len());
+        sub.functions.push(flow.functions[f].clone());
+        let name = flow.functions[f].name.as_str();
+        model
+            .functions
+            .push(lowered.model.functions[model_of[name]].clone());
+    }
+    for f in &mut sub.functions {
+        if let Some(parent) = &mut f.parent {
+            *parent = sub_ids[parent];
+        }
+        for v in &mut f.values {
+            if let Op::Call(Callee::Local(id), _) = &mut v.op {
+                *id = sub_ids[id];
+            }
+        }
+    }
+    crate::diagnose(source, filter, &model, &sub)
 }
 
 /// The skeleton of a shader linted fully from one configuration, and its

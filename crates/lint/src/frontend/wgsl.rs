@@ -399,6 +399,33 @@ fn lower_text(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lo
     lowered
 }
 
+/// The statement extents [`lower_with_library`] collects for `text`.
+pub(crate) fn statement_spans(text: &str) -> Vec<Span> {
+    if super::wants_statements(text) {
+        statements::scan(text)
+    } else {
+        Vec::new()
+    }
+}
+
+/// The line coverage of `text` linted from one configuration when it has
+/// no `#ifdef`/`#if` branch (as [`cover_branches`] finds it then).
+pub(crate) fn unconditional_lines(text: &str) -> super::LineCoverage {
+    let total = non_blank_lines(text);
+    super::LineCoverage {
+        total,
+        linted: total,
+        configurations: 1,
+        ..Default::default()
+    }
+}
+
+/// Non-blank lines, a byte-order mark counted as spaces.
+fn non_blank_lines(text: &str) -> usize {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    text.lines().filter(|l| !l.trim().is_empty()).count()
+}
+
 fn lower_configurations(path: &std::path::Path, text: &str, library: &ShaderLibrary) -> Lowered {
     // A byte-order mark becomes three spaces: naga rejects it, and the
     // offsets of everything after it stay the file's offsets.
@@ -410,7 +437,7 @@ fn lower_configurations(path: &std::path::Path, text: &str, library: &ShaderLibr
         }
         None => text,
     };
-    let total = text.lines().filter(|l| !l.trim().is_empty()).count();
+    let total = non_blank_lines(text);
     // A configuration that compiles as written beats one that compiles
     // only with parts left out.
     let first = first_configuration(path, text, library, false)
