@@ -16,8 +16,9 @@
 //! - **Shaders.** At `initialize` a [`ShaderLibrary`] is built from the
 //!   workspace folders and, as `cargo halfpixel` does, the folders of the
 //!   packages the enclosing Cargo workspace depends on. An open shader's
-//!   text replaces its file's in the library; a change to it (or a watched
-//!   file changing on disk) re-lints the open documents that import.
+//!   text replaces its file's in the library (when a lint of another
+//!   document next reads it); a change to it (or a watched file changing
+//!   on disk) re-lints the open documents that import.
 //! - **Code actions**: a `quickfix` per fix (safe ones preferred, unsafe ones
 //!   titled so), one that inserts `// halfpixel: allow(<id>)` above the
 //!   finding, and `source.fixAll.halfpixel`, which runs
@@ -424,6 +425,10 @@ struct Server {
     config_errors: Vec<config::ConfigError>,
     roots: Vec<PathBuf>,
     library: Arc<ShaderLibrary>,
+    /// Open shaders whose text changed since it went into `library`: put
+    /// in when a lint of another document needs them ([`Server::library_for`]),
+    /// not on every keystroke.
+    stale_shaders: HashMap<PathBuf, Arc<SourceFile>>,
     docs: HashMap<lsp::Uri, Document>,
     /// Documents waiting to be linted, and when they may be.
     pending: HashMap<lsp::Uri, Instant>,
@@ -452,6 +457,7 @@ impl Server {
             config_errors: Vec::new(),
             roots: Vec::new(),
             library: Arc::new(ShaderLibrary::new()),
+            stale_shaders: HashMap::new(),
             docs: HashMap::new(),
             pending: HashMap::new(),
             jobs,
@@ -802,6 +808,7 @@ impl Server {
         }
         let n = library.len();
         self.library = Arc::new(library);
+        self.stale_shaders.clear();
         self.log(
             lsp::MessageType::INFO,
             format!(
@@ -918,6 +925,7 @@ impl Server {
         if doc.source.language == Language::Wgsl {
             // Back to what is on disk (or out, for a file outside the
             // workspace or never saved).
+            self.stale_shaders.remove(&doc.path);
             let lib = Arc::make_mut(&mut self.library);
             lib.remove(&doc.path);
             if self.roots.iter().any(|r| doc.path.starts_with(r)) {
@@ -988,8 +996,24 @@ impl Server {
             return;
         }
         let (path, source) = (doc.path.clone(), doc.source.clone());
-        Arc::make_mut(&mut self.library).replace(path, &source.text);
+        self.stale_shaders.insert(path, source);
         self.relint_importers(Some(uri));
+    }
+
+    /// The library as a lint of the file at `path` reads it: with every
+    /// open shader's current text but, when it is stale, that file's own
+    /// (a shader's lint never reads its own entry: an include skips the
+    /// importing file, and importing oneself is a cycle).
+    fn library_for(&mut self, path: &std::path::Path) -> Arc<ShaderLibrary> {
+        if self.stale_shaders.keys().any(|p| p != path) {
+            let own = self.stale_shaders.remove_entry(path);
+            let lib = Arc::make_mut(&mut self.library);
+            for (p, source) in self.stale_shaders.drain() {
+                lib.replace(p, &source.text);
+            }
+            self.stale_shaders.extend(own);
+        }
+        self.library.clone()
     }
 
     fn relint_importers(&mut self, except: Option<&lsp::Uri>) {
@@ -1023,13 +1047,14 @@ impl Server {
         let Some(doc) = self.docs.get(&uri) else {
             return;
         };
-        let (version, source) = (doc.version, doc.source.clone());
+        let (version, source, path) = (doc.version, doc.source.clone(), doc.path.clone());
         let (filter, excluded) = self.settings(&source.path);
+        let library = self.library_for(&path);
         let job = Job {
             uri,
             version,
             source,
-            library: self.library.clone(),
+            library,
             filter,
             excluded,
         };
@@ -1090,12 +1115,13 @@ impl Server {
         }
         let source = doc.source.clone();
         let version = doc.version;
+        let path = doc.path.clone();
         let report = match self.settings(&source.path) {
             (_, true) => FileReport {
                 analysed: true,
                 ..FileReport::default()
             },
-            (filter, false) => lint_document(&source, &filter, &self.library),
+            (filter, false) => lint_document(&source, &filter, &self.library_for(&path)),
         };
         let linted = Linted {
             version,
@@ -1356,7 +1382,7 @@ impl Server {
         }
         let source = l.source.clone();
         let (filter, _) = self.settings(&source.path);
-        let library = self.library.clone();
+        let library = self.library_for(&source.path);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             fix::fix_source_in(&source, &filter, &FixOptions::default(), &library)
         }));
