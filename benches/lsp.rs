@@ -8,8 +8,10 @@
 //! cargo bench --bench lsp            # optional: -- ROUNDS (default 30) NAME...
 //! ```
 //!
-//! The server runs with its default debounce, which is part of what is
-//! measured.
+//! Two servers are measured: one with its default debounce (a change that
+//! follows the last within the delay waits for quiet, so a lint faster
+//! than the delay is published after it), and one with `debounceMs: 0`,
+//! whose figure is the lint and the messages alone.
 
 #[path = "../tests/support/lsp_client.rs"]
 mod client;
@@ -206,6 +208,8 @@ fn main() {
     let dir = tempfile::tempdir().unwrap();
     let mut c = client::Client::start(env!("CARGO_BIN_EXE_halfpixel"), dir.path());
     let _ = c.initialize(dir.path(), json!({}), Value::Null);
+    let mut quick = client::Client::start(env!("CARGO_BIN_EXE_halfpixel"), dir.path());
+    let _ = quick.initialize(dir.path(), json!({}), json!({"debounceMs": 0}));
 
     println!("halfpixel server: didChange -> publishDiagnostics, {rounds} rounds each, median, p90 (min..max)");
     for (name, language, text) in [
@@ -229,19 +233,28 @@ fn main() {
         c.open(&uri, language.name(), 1, &text);
         let _ = c.diagnostics(&uri, 1);
         let (mut lsp, published) = server_rounds(&mut c, &uri, line, col, rounds);
+        quick.open(&uri, language.name(), 1, &text);
+        let _ = quick.diagnostics(&uri, 1);
+        let (mut fast, _) = server_rounds(&mut quick, &uri, line, col, rounds);
         let (mut bare, found) = bare_lint(path.to_str().unwrap(), language, &text, rounds);
         let (lsp_min, lsp_max) = (*lsp.iter().min().unwrap(), *lsp.iter().max().unwrap());
         let (bare_min, bare_max) = (*bare.iter().min().unwrap(), *bare.iter().max().unwrap());
-        let (lm, bm) = (median(&mut lsp), median(&mut bare));
+        let (fast_min, fast_max) = (*fast.iter().min().unwrap(), *fast.iter().max().unwrap());
+        let (lm, bm, fm) = (median(&mut lsp), median(&mut bare), median(&mut fast));
         println!(
             "{name}: {lines} lines, {published} diagnostics published ({found} from the bare lint)\n  \
              server   {:7.1} ms, p90 {:.1} ms ({:.1}..{:.1})\n  \
+             no debounce {:4.1} ms, p90 {:.1} ms ({:.1}..{:.1})\n  \
              bare lint {:6.1} ms, p90 {:.1} ms ({:.1}..{:.1})\n  \
              ratio     {:6.2}x the bare lint; goal: under 50 ms",
             ms(lm),
             ms(p90(&lsp)),
             ms(lsp_min),
             ms(lsp_max),
+            ms(fm),
+            ms(p90(&fast)),
+            ms(fast_min),
+            ms(fast_max),
             ms(bm),
             ms(p90(&bare)),
             ms(bare_min),
@@ -250,4 +263,5 @@ fn main() {
         );
     }
     let _ = c.shutdown();
+    let _ = quick.shutdown();
 }
