@@ -31,9 +31,10 @@ pub fn corner_aligned_extent(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
         let q = Q { f, facts: ff };
         // A mapping reached through a `let` is found again at every use.
         let mut seen = HashSet::new();
+        let mut marks = Marks::new(f.values.len());
         for block in &f.blocks {
             for &v in &block.values {
-                if let Some((key, finding)) = q.corner_aligned(v) {
+                if let Some((key, finding)) = q.corner_aligned(v, &mut marks) {
                     if seen.insert(key) {
                         out.push(finding);
                     }
@@ -47,6 +48,46 @@ pub fn corner_aligned_extent(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
     out
 }
 
+/// A set of a function's values, emptied in constant time: the values
+/// [`Q::plots_graph`] reaches from each candidate, without a hash set
+/// allocated and hashed per candidate.
+struct Marks {
+    /// Per value, the generation that last marked it.
+    stamp: Vec<u32>,
+    generation: u32,
+    /// The marked values, in marking order.
+    list: Vec<ValueId>,
+}
+
+impl Marks {
+    fn new(values: usize) -> Self {
+        Marks {
+            stamp: vec![0; values],
+            generation: 0,
+            list: Vec::new(),
+        }
+    }
+
+    fn clear(&mut self) {
+        self.generation += 1;
+        self.list.clear();
+    }
+
+    /// Marks `v`; whether it was not marked yet.
+    fn insert(&mut self, v: ValueId) -> bool {
+        if self.stamp[v] == self.generation {
+            return false;
+        }
+        self.stamp[v] = self.generation;
+        self.list.push(v);
+        true
+    }
+
+    fn contains(&self, v: ValueId) -> bool {
+        self.stamp[v] == self.generation
+    }
+}
+
 /// The numerator factor that holds the pixel index.
 struct IndexFactor {
     value: ValueId,
@@ -57,7 +98,11 @@ struct IndexFactor {
 }
 
 impl Q<'_> {
-    fn corner_aligned(&self, root: ValueId) -> Option<((ValueId, ValueId), Finding)> {
+    fn corner_aligned(
+        &self,
+        root: ValueId,
+        marks: &mut Marks,
+    ) -> Option<((ValueId, ValueId), Finding)> {
         if !matches!(self.op(root), Op::Binary(BinOp::Mul | BinOp::Div, ..))
             || self.f.values[root].ty.is_int()
             || self.facts.users[root]
@@ -99,7 +144,7 @@ impl Q<'_> {
         }
         let (d, minus_ones) = hit?;
         let x = ix.components[0].root;
-        if self.plots_graph(root, self.facts.keys[x]) {
+        if self.plots_graph(root, self.facts.keys[x], marks) {
             return None;
         }
         Some((
@@ -382,11 +427,12 @@ impl Q<'_> {
     /// (`plot[row(f(t))][x]`, `put_pixel(x, f(t), …)`, `[x, f(t)]`): the
     /// loop draws the graph of that function, and a graph's samples
     /// include both ends.
-    fn plots_graph(&self, root: ValueId, x: Key) -> bool {
-        let mut tainted = HashSet::from([root]);
+    fn plots_graph(&self, root: ValueId, x: Key, tainted: &mut Marks) -> bool {
+        tainted.clear();
+        tainted.insert(root);
         let mut stack = vec![root];
         while let Some(v) = stack.pop() {
-            if tainted.len() > 400 {
+            if tainted.list.len() > 400 {
                 break;
             }
             for &u in &self.facts.users[v] {
@@ -395,7 +441,8 @@ impl Q<'_> {
                 }
             }
         }
-        tainted.iter().any(|&t| {
+        let tainted = &*tainted;
+        tainted.list.iter().any(|&t| {
             let coords: Vec<ValueId> = match self.op(t) {
                 Op::Index(..) => self.subscripts(t),
                 Op::Construct(parts) if (2..=4).contains(&parts.len()) => parts.clone(),
@@ -419,7 +466,7 @@ impl Q<'_> {
                     saw_taint = true;
                     continue;
                 }
-                if tainted.contains(&c) {
+                if tainted.contains(c) {
                     saw_taint = true;
                 } else if matches!(self.op(c), Op::Binary(BinOp::Div, ..)) {
                     // `x / w` beside `f(t)`: two mappings, no point of a graph.
