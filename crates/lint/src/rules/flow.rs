@@ -603,15 +603,37 @@ pub fn extend_uncovered_in(
     source: &SourceFile,
     language_at: &dyn Fn(Span) -> Language,
 ) {
+    // The bytes the rule's primary spans cover (an empty span covers the
+    // byte after it), as disjoint ranges by start: a finding is covered
+    // when its span (at least one byte) meets one of them.
+    let widened = |s: Span| (s.start, s.end.max(s.start + 1));
+    let mut covered: std::collections::BTreeMap<usize, usize> = Default::default();
+    let cover = |covered: &mut std::collections::BTreeMap<usize, usize>, s: Span| {
+        let (mut start, mut end) = widened(s);
+        // Merge every range that meets or touches it.
+        while let Some((&a, &b)) = covered.range(..=end).next_back() {
+            if b < start {
+                break;
+            }
+            covered.remove(&a);
+            start = start.min(a);
+            end = end.max(b);
+        }
+        covered.insert(start, end);
+    };
+    for d in out.iter().filter(|d| d.rule == rule) {
+        cover(&mut covered, d.primary.span);
+    }
     for finding in findings {
         let p = span(finding.primary);
-        let covered = out.iter().any(|d| {
-            d.rule == rule
-                && d.primary.span.start < p.end.max(p.start + 1)
-                && p.start < d.primary.span.end.max(d.primary.span.start + 1)
-        });
-        if !covered {
+        let (start, end) = widened(p);
+        let hit = covered
+            .range(..end)
+            .next_back()
+            .is_some_and(|(_, &b)| start < b);
+        if !hit {
             out.push(diagnostic_in(rule, level, &finding, source, language_at(p)));
+            cover(&mut covered, p);
         }
     }
 }
