@@ -396,7 +396,7 @@ impl Incremental {
         let lowered = crate::lower(source, shaders);
         let Some((skeleton, order)) = shader_skeleton(source, filter, &lowered) else {
             self.shader = None;
-            let diagnostics = crate::diagnose(source, filter, &lowered.model, &lowered.flow);
+            let diagnostics = crate::diagnose(source, filter, &lowered.embedded, &lowered.flow);
             return crate::report(source, filter, diagnostics, lowered);
         };
         let text = source.text.as_str();
@@ -443,13 +443,6 @@ impl Incremental {
                 .collect(),
             members: members.clone(),
         });
-        let model_of: HashMap<&str, usize> = lowered
-            .model
-            .functions
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (f.name.as_str(), i))
-            .collect();
         let moved = kept
             .as_ref()
             .map(|k| ShaderRelocation::new(&k.spans, &k.texts, &spans, &texts));
@@ -475,7 +468,7 @@ impl Incremental {
                 None => {
                     reuse.linted += 1;
                     let fns: Vec<usize> = group.iter().map(|&r| order[r]).collect();
-                    diagnose_shader_group(source, filter, &lowered, &model_of, &fns)
+                    diagnose_shader_group(source, filter, &lowered, &fns)
                 }
             };
             diagnostics.extend(found.iter().cloned());
@@ -692,13 +685,6 @@ impl Incremental {
         for k in 0..order.len() {
             parts.entry(split.find(k)).or_default().push(k);
         }
-        let model_of: HashMap<&str, usize> = lowered
-            .model
-            .functions
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (f.name.as_str(), i))
-            .collect();
         let mut members: Vec<Vec<usize>> = layout
             .members
             .iter()
@@ -708,7 +694,7 @@ impl Incremental {
             .collect();
         for part in parts.into_values() {
             let fns: Vec<usize> = part.iter().map(|&k| order[k]).collect();
-            let found = diagnose_shader_group(source, filter, &lowered, &model_of, &fns);
+            let found = diagnose_shader_group(source, filter, &lowered, &fns);
             let ranks: Vec<usize> = part.iter().map(|&k| group[k]).collect();
             let key: Vec<Rc<str>> = ranks.iter().map(|&r| texts[r].clone()).collect();
             diagnostics.extend(found.iter().cloned());
@@ -811,20 +797,14 @@ fn diagnose_shader_group(
     source: &SourceFile,
     filter: &RuleFilter,
     lowered: &frontend::Lowered,
-    model_of: &HashMap<&str, usize>,
     fns: &[usize],
 ) -> Vec<Diagnostic> {
     let flow = &lowered.flow;
-    let mut model = crate::model::Model::default();
     let mut sub = ir::Module::default();
     let mut sub_ids = HashMap::new();
     for &f in fns {
         sub_ids.insert(f, sub.functions.len());
         sub.functions.push(flow.functions[f].clone());
-        let name = flow.functions[f].name.as_str();
-        model
-            .functions
-            .push(lowered.model.functions[model_of[name]].clone());
     }
     for f in &mut sub.functions {
         if let Some(parent) = &mut f.parent {
@@ -836,7 +816,7 @@ fn diagnose_shader_group(
             }
         }
     }
-    crate::diagnose(source, filter, &model, &sub)
+    crate::diagnose(source, filter, &lowered.embedded, &sub)
 }
 
 /// The skeleton of a shader linted fully from one configuration, and its
@@ -990,7 +970,6 @@ fn lint_group(
     scope: &rust_ir::FileScope,
     marked: &Option<BTreeSet<usize>>,
 ) -> Option<(Vec<Diagnostic>, Vec<Span>)> {
-    let mut model = crate::model::Model::default();
     let mut flow = ir::Module::default();
     let mut statements = Vec::new();
     let mut sub_ids = HashMap::new();
@@ -1004,10 +983,12 @@ fn lint_group(
             p.flow = Some(lower_flow(file, p.span.start, scope));
             scope.take_looked_up();
         }
-        let (functions, spans) =
-            frontend::rust::lower_part(file, p.span.start, p.line, marked.as_ref());
-        model.functions.extend(functions);
-        statements.extend(spans);
+        statements.extend(frontend::rust::lower_part(
+            file,
+            p.span.start,
+            p.line,
+            marked.as_ref(),
+        ));
         for (j, f) in p.flow.as_ref()?.iter().enumerate() {
             sub_ids.insert(p.first_fn + j, flow.functions.len());
             flow.functions.push(f.clone());
@@ -1026,7 +1007,8 @@ fn lint_group(
             *id = *sub_ids.get(id)?;
         }
     }
-    let diagnostics = crate::diagnose(source, filter, &model, &flow);
+    // Embedded WGSL is linted whole, never in groups.
+    let diagnostics = crate::diagnose(source, filter, &[], &flow);
     Some((diagnostics, statements))
 }
 

@@ -126,24 +126,25 @@ pub fn lint_with(
     shaders: &frontend::wgsl::ShaderLibrary,
 ) -> FileReport {
     let lowered = lower(source, shaders);
-    let diagnostics = diagnose(source, filter, &lowered.model, &lowered.flow);
+    let diagnostics = diagnose(source, filter, &lowered.embedded, &lowered.flow);
     report(source, filter, diagnostics, lowered)
 }
 
-/// The findings of the enabled rules on `model` and `flow` (a file's, or
-/// functions of it that call only each other); unsorted, suppressions not
+/// The findings of the enabled rules on `flow` (a file's, or functions of
+/// it that call only each other; `embedded`: the file's
+/// [`frontend::Lowered::embedded`] WGSL); unsorted, suppressions not
 /// applied. Configured names reach the queries through
 /// [`rules::Context::names`], which never make a safe fix of them.
 pub(crate) fn diagnose(
     source: &SourceFile,
     filter: &RuleFilter,
-    model: &model::Model,
+    embedded: &[source::Span],
     flow: &halfpixel_flow::ir::Module,
 ) -> Vec<Diagnostic> {
     let facts = halfpixel_flow::analysis::analyze(flow);
     let ctx = rules::Context {
         source,
-        model,
+        embedded,
         names: &filter.names,
         flow,
         facts: &facts,

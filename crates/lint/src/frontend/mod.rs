@@ -28,6 +28,10 @@ pub struct Lowered {
     /// cover the statements they are attached to. Collected only when the
     /// file mentions `halfpixel` (they serve nothing else).
     pub statements: Vec<Span>,
+    /// The byte ranges of WGSL embedded in a Rust file (string literals
+    /// passed to `ShaderSource::Wgsl`): code there is WGSL, and its fixes
+    /// are spelled as WGSL.
+    pub embedded: Vec<Span>,
     /// The same functions in the dataflow IR (see `halfpixel_flow`).
     pub flow: halfpixel_flow::ir::Module,
     /// A shader lowered from one configuration: what naga parsed besides

@@ -1,10 +1,9 @@
 //! The rule catalogue. One rule per file; each file holds the rule's
 //! metadata (docs come from `rules/<id>/README.md`, the single source) and its
-//! check. Rules read the model, never the syntax tree, do no IO and never
-//! call each other.
+//! check. Rules read the dataflow IR and its facts, never a syntax tree, do
+//! no IO and never call each other.
 
 use crate::diagnostic::{Diagnostic, Level};
-use crate::model::{Function, Model};
 use crate::source::SourceFile;
 
 mod corner_aligned_extent;
@@ -22,7 +21,9 @@ mod unclamped_texel_index;
 /// What a rule's check sees of one file.
 pub struct Context<'a> {
     pub source: &'a SourceFile,
-    pub model: &'a Model,
+    /// The byte ranges of WGSL embedded in a Rust file
+    /// ([`crate::frontend::Lowered::embedded`]).
+    pub embedded: &'a [crate::source::Span],
     /// The project's configured names for extents and pixel indices.
     pub names: &'a crate::NameHints,
     /// The file in the dataflow IR, and what the analysis says of it.
@@ -31,21 +32,18 @@ pub struct Context<'a> {
 }
 
 impl<'a> Context<'a> {
-    pub fn functions(&self) -> impl Iterator<Item = &'a Function> {
-        self.model.functions.iter()
-    }
-
     /// The language of the code at `span`: WGSL embedded in a Rust file
     /// is WGSL.
     pub fn language_at(&self, span: crate::source::Span) -> crate::source::Language {
-        self.functions()
-            .find(|f| {
-                f.language != self.source.language
-                    && f.exprs
-                        .iter()
-                        .any(|e| e.span.start <= span.start && span.end <= e.span.end)
-            })
-            .map_or(self.source.language, |f| f.language)
+        if self
+            .embedded
+            .iter()
+            .any(|e| e.start <= span.start && span.end <= e.end)
+        {
+            crate::source::Language::Wgsl
+        } else {
+            self.source.language
+        }
     }
 }
 
