@@ -268,7 +268,7 @@ impl Incremental {
         // New parts' IR, which tells what they call.
         for p in &mut parts {
             if let Some(file) = &p.file {
-                p.flow = Some(lower_flow(file, p.span.start, scope));
+                p.flow = Some(lower_flow(file, p.text, p.span.start, scope));
                 infos[p.slot].1.looked_up = scope.take_looked_up();
             }
         }
@@ -942,9 +942,14 @@ impl ShaderRelocation {
     }
 }
 
-fn lower_flow(file: &syn::File, offset: usize, scope: &rust_ir::FileScope) -> Vec<ir::Function> {
+fn lower_flow(
+    file: &syn::File,
+    text: &str,
+    offset: usize,
+    scope: &rust_ir::FileScope,
+) -> Vec<ir::Function> {
     let mut module = ir::Module::default();
-    rust_ir::lower_into(file, offset, scope, &mut module);
+    rust_ir::lower_into(file, text, offset, scope, &mut module);
     module.functions
 }
 
@@ -980,7 +985,7 @@ fn lint_group(
         }
         let file = p.file.as_ref()?;
         if p.flow.is_none() {
-            p.flow = Some(lower_flow(file, p.span.start, scope));
+            p.flow = Some(lower_flow(file, p.text, p.span.start, scope));
             scope.take_looked_up();
         }
         statements.extend(frontend::rust::lower_part(

@@ -19,6 +19,9 @@ pub fn lower(source: &SourceFile) -> Lowered {
 pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibrary) -> Lowered {
     let (offset, content) = strip_prelude(&source.text);
     let mut parsed = syn::parse_str::<syn::File>(content);
+    // The text syn parsed: `content`, or its older-edition rewrite (same
+    // length, so spans point into `content` alike).
+    let mut parsed_text = std::borrow::Cow::Borrowed(content);
     let mut depth = super::Depth::Full;
     // syn parses the newest grammar: what an older edition allows and syn
     // rejects is rewritten in place (see `super::edition`), and what is
@@ -31,11 +34,14 @@ pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibr
                 "{year}-edition syntax the parser does not read ({}:{}: {err})",
                 at.line, at.column
             );
-            let rewritten = super::edition::rewrite(content, edition)
-                .and_then(|text| syn::parse_str::<syn::File>(&text).ok());
+            let rewritten = super::edition::rewrite(content, edition).and_then(|text| {
+                let file = syn::parse_str::<syn::File>(&text).ok()?;
+                Some((file, text))
+            });
             match rewritten {
-                Some(file) => {
+                Some((file, text)) => {
                     parsed = Ok(file);
+                    parsed_text = std::borrow::Cow::Owned(text);
                     depth = super::Depth::Partial(format!(
                         "{year}-edition syntax rewritten for the parser"
                     ));
@@ -61,7 +67,7 @@ pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibr
                 analysed: true,
                 statements: statements.spans,
                 depth,
-                flow: super::rust_ir::lower_file(&file, offset),
+                flow: super::rust_ir::lower_file(&file, &parsed_text, offset),
                 ..Default::default()
             };
             for (start, text) in embedded_wgsl(&file, &source.text, offset) {

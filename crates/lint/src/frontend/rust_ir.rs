@@ -21,11 +21,60 @@ use syn::spanned::Spanned;
 use syn::visit::Visit;
 
 /// Lowers a parsed file whose text starts `offset` bytes into the source.
-pub fn lower_file(file: &syn::File, offset: usize) -> Module {
+pub fn lower_file(file: &syn::File, text: &str, offset: usize) -> Module {
     let scope = FileScope::new(use_entries(file), &fn_names(file));
     let mut module = Module::default();
-    lower_into(file, offset, &scope, &mut module);
+    lower_into(file, text, offset, &scope, &mut module);
     module
+}
+
+/// The byte offsets of a parsed text's line and column positions, which
+/// is what a span's byte range is: `proc_macro2::Span::byte_range` counts
+/// characters from the nearest position it was asked before and caches
+/// every answer in an ordered map, which cost about a tenth of a lint;
+/// this is a table of line starts built once per text.
+pub(crate) struct Positions<'t> {
+    text: &'t str,
+    /// The byte offset of each line's start (lines end with `\n`, as
+    /// proc_macro2 counts them), and whether the line is ASCII (a column is
+    /// then a byte count).
+    lines: Vec<(usize, bool)>,
+}
+
+impl<'t> Positions<'t> {
+    pub(crate) fn new(text: &'t str) -> Self {
+        let mut lines = Vec::new();
+        let mut start = 0;
+        for line in text.split_inclusive('\n') {
+            lines.push((start, line.is_ascii()));
+            start += line.len();
+        }
+        if text.is_empty() || text.ends_with('\n') {
+            lines.push((start, true));
+        }
+        Positions { text, lines }
+    }
+
+    /// The byte offset of a 1-based line and 0-based column (in
+    /// characters); line 0 (a span made by a macro, not read from the
+    /// text) is offset 0, as `byte_range` gives.
+    fn byte(&self, at: proc_macro2::LineColumn) -> usize {
+        let Some(&(start, ascii)) = at.line.checked_sub(1).and_then(|l| self.lines.get(l)) else {
+            return 0;
+        };
+        if ascii {
+            return (start + at.column).min(self.text.len());
+        }
+        let rest = &self.text[start..];
+        rest.char_indices()
+            .nth(at.column)
+            .map_or(self.text.len(), |(b, _)| start + b)
+    }
+
+    /// A span's byte range in the text, shifted by `offset`.
+    pub(crate) fn span(&self, s: proc_macro2::Span, offset: usize) -> Span {
+        Span::new(self.byte(s.start()) + offset, self.byte(s.end()) + offset)
+    }
 }
 
 /// What a function sees of the rest of its file: the paths `use` items
@@ -126,7 +175,14 @@ pub fn fn_names(file: &syn::File) -> Vec<String> {
 /// Lowers the functions of `file` (a whole file, or the items of a part of
 /// one, starting `offset` bytes into the source) into `module`, resolving
 /// names in `scope`.
-pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &mut Module) {
+pub fn lower_into(
+    file: &syn::File,
+    text: &str,
+    offset: usize,
+    scope: &FileScope,
+    module: &mut Module,
+) {
+    let positions = Positions::new(text);
     let mut names = Collector::default();
     names.visit_file(file);
     for Item {
@@ -137,8 +193,9 @@ pub fn lower_into(file: &syn::File, offset: usize, scope: &FileScope, module: &m
     } in &names.items
     {
         let mut l = Lowerer {
-            b: Builder::new(name.clone(), span_of(sig, offset), None),
+            b: Builder::new(name.clone(), positions.span(sig.span(), offset), None),
             offset,
+            positions: &positions,
             scope,
             owner: owner.clone(),
             scopes: vec![HashMap::new()],
@@ -301,11 +358,6 @@ fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(Str
     }
 }
 
-fn span_of(node: &impl Spanned, offset: usize) -> Span {
-    let r = node.span().byte_range();
-    Span::new(r.start + offset, r.end + offset)
-}
-
 fn pat_name(p: &syn::Pat) -> Option<String> {
     match p {
         syn::Pat::Ident(i) => Some(i.ident.to_string()),
@@ -367,6 +419,8 @@ struct Loop {
 struct Lowerer<'a> {
     b: Builder,
     offset: usize,
+    /// Byte offsets of the parsed text's positions.
+    positions: &'a Positions<'a>,
     scope: &'a FileScope,
     /// The type of the inherent `impl` the function is in (what `Self`
     /// names).
@@ -383,7 +437,7 @@ struct Lowerer<'a> {
 
 impl Lowerer<'_> {
     fn span(&self, node: &impl Spanned) -> Span {
-        span_of(node, self.offset)
+        self.positions.span(node.span(), self.offset)
     }
 
     fn push(&mut self, op: Op, ty: Ty, span: Span) -> ValueId {
@@ -656,8 +710,7 @@ impl Lowerer<'_> {
     }
 
     fn tok(&self, s: proc_macro2::Span) -> Span {
-        let r = s.byte_range();
-        Span::new(r.start + self.offset, r.end + self.offset)
+        self.positions.span(s, self.offset)
     }
 
     fn at(&self, v: ValueId) -> Span {
@@ -1434,5 +1487,40 @@ fn arith_type(a: Ty, b: Ty) -> Ty {
         (true, false) => a,
         (false, true) => b,
         _ => Ty::UNKNOWN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Positions;
+
+    /// [`Positions`] gives every token's byte range as proc_macro2 does,
+    /// on lines of ASCII, of wider characters, with tabs and CRLF endings,
+    /// and at the end of the text.
+    #[test]
+    fn positions_are_byte_ranges() {
+        let text =
+            "fn f() {\r\n\tlet é = \"ß😀\"; // ü\n    let b = é + 1;\n}\n/* 😀 */ const C: u8 = 0;";
+        let tokens: proc_macro2::TokenStream = text.parse().unwrap();
+        let positions = Positions::new(text);
+        fn walk(ts: proc_macro2::TokenStream, out: &mut Vec<proc_macro2::Span>) {
+            for t in ts {
+                out.push(t.span());
+                if let proc_macro2::TokenTree::Group(g) = t {
+                    out.push(g.span_open());
+                    out.push(g.span_close());
+                    walk(g.stream(), out);
+                }
+            }
+        }
+        let mut spans = Vec::new();
+        walk(tokens, &mut spans);
+        assert!(spans.len() > 20);
+        for s in spans {
+            let r = s.byte_range();
+            let p = positions.span(s, 3);
+            assert_eq!((p.start, p.end), (r.start + 3, r.end + 3), "{s:?}");
+        }
+        proc_macro2::extra::invalidate_current_thread_spans();
     }
 }
