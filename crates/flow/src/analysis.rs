@@ -48,7 +48,7 @@ pub struct FunctionFacts {
     pub facts: Vec<Fact>,
     pub keys: Vec<Key>,
     /// The values that use each value as an operand.
-    pub users: Vec<Vec<ValueId>>,
+    pub users: Users,
     /// Immediate dominator of each block (the entry's is itself).
     pub idom: Vec<BlockId>,
     bounds: HashMap<BlockId, Vec<Bound>>,
@@ -212,16 +212,46 @@ pub fn analyze(m: &Module) -> ModuleFacts {
     ModuleFacts { functions: result }
 }
 
-fn users(f: &Function) -> Vec<Vec<ValueId>> {
-    let mut u = vec![Vec::new(); f.values.len()];
+/// The values that use each value as an operand, in block order, all in
+/// one array (`users[v]` is a slice): a function of thousands of values
+/// allocated a vector per value.
+pub struct Users {
+    /// `list[starts[v]..starts[v + 1]]` are the users of `v`.
+    starts: Vec<usize>,
+    list: Vec<ValueId>,
+}
+
+impl std::ops::Index<ValueId> for Users {
+    type Output = [ValueId];
+    fn index(&self, v: ValueId) -> &[ValueId] {
+        &self.list[self.starts[v]..self.starts[v + 1]]
+    }
+}
+
+fn users(f: &Function) -> Users {
+    // (operand, user) in block order, then sorted stably by operand.
+    let mut pairs = Vec::new();
+    let mut counts = vec![0usize; f.values.len() + 1];
     for block in &f.blocks {
         for &v in &block.values {
             for o in f.values[v].op.operands() {
-                u[o].push(v);
+                pairs.push((o, v));
+                counts[o + 1] += 1;
             }
         }
     }
-    u
+    let mut sum = 0;
+    for c in &mut counts {
+        sum += *c;
+        *c = sum;
+    }
+    let starts = counts.clone();
+    let mut list = vec![0; pairs.len()];
+    for (o, v) in pairs {
+        list[counts[o]] = v;
+        counts[o] += 1;
+    }
+    Users { starts, list }
 }
 
 /// `fn center(i: u32) -> f32 { i as f32 + 0.5 }`: the returned value is a
@@ -411,7 +441,7 @@ struct Analyzer<'a> {
     extent_params: &'a [bool],
     facts: Vec<Fact>,
     keys: Vec<Key>,
-    users: Vec<Vec<ValueId>>,
+    users: Users,
     /// LambdaParam → the Lambda listing it.
     lambda_of: HashMap<ValueId, ValueId>,
     api_extents: HashSet<Key>,

@@ -258,7 +258,7 @@ impl Q<'_> {
         let f = self.f;
         let mut up = add;
         for _ in 0..4 {
-            match self.facts.users[up].as_slice() {
+            match &self.facts.users[up] {
                 [u] if matches!(self.op(*u), Op::Cast(_) | Op::Use(_)) => up = *u,
                 _ => break,
             }

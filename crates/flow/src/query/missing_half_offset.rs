@@ -504,7 +504,7 @@ impl Q<'_> {
         // `u * 2.0 - 1.0`, `1.0 - 2.0 * u`: an affine map of constants.
         for _ in 0..8 {
             let users = &self.facts.users[at];
-            let [u] = users.as_slice() else {
+            let [u] = users else {
                 break;
             };
             let other = |a: ValueId, b: ValueId| if a == at { b } else { a };
