@@ -339,12 +339,19 @@ fn path_matches(path: &str, pattern: &str) -> bool {
             .is_some_and(|head| head.ends_with("::"))
 }
 
+/// The effect of the longest entry of [`PATHS`] that `path` ends with,
+/// segment by segment (of entries spelled alike, the last). The table is
+/// looked up by each of `path`'s tails, longest first, in a map built once:
+/// scanning it per call cost a twentieth of a lint.
 pub fn path_effect(path: &str) -> Option<Effect> {
-    PATHS
-        .iter()
-        .filter(|(p, _)| path_matches(path, p))
-        .max_by_key(|(p, _)| p.len())
-        .map(|(_, e)| *e)
+    static BY_PATH: std::sync::OnceLock<std::collections::HashMap<&str, Effect>> =
+        std::sync::OnceLock::new();
+    // Collecting keeps the last entry of a spelling.
+    let by_path = BY_PATH.get_or_init(|| PATHS.iter().copied().collect());
+    let bytes = path.as_bytes();
+    std::iter::once(0)
+        .chain((2..=bytes.len()).filter(|&i| &bytes[i - 2..i] == b"::"))
+        .find_map(|i| by_path.get(&path[i..]).copied())
 }
 
 /// Texture functions that read the 2×2 texels around a coordinate: the
