@@ -11,6 +11,14 @@ use crate::facts::{Evidence, Fact, Key, Offset};
 use crate::ir::*;
 use std::collections::HashSet;
 
+/// Where a sum lies against the paths from its base: see
+/// [`Q::paths_around`].
+#[derive(Default)]
+struct Paths {
+    conditional: bool,
+    stagger: bool,
+}
+
 /// `double-half-offset`: a second half-pixel offset, decided by value.
 pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
     let mut out = Vec::new();
@@ -40,12 +48,25 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                 let twins = twins.get_or_insert_with(|| q.minus_half_keys());
                 if twins.contains(&ff.keys[strip_use(f, base)])
                     || q.gathers_at(v, &gathering, 0)
-                    || q.on_one_branch(v, base)
+                    || q.merged_with_base(v, base)
                     || (!on_base && q.interval_end(v, 0))
                 {
                     continue;
                 }
-                out.push(q.double_half_finding(v, base, half, evidence, on_base));
+                let paths = q.paths_around(v, base);
+                if paths.stagger {
+                    continue;
+                }
+                let mut finding = q.double_half_finding(v, base, half, evidence, on_base);
+                if paths.conditional {
+                    // Some paths from the center skip the half: dropping it
+                    // changes only the others, which the code may mean.
+                    finding.fix_is_safe = false;
+                    finding.notes.push(
+                        "the offset is added on some paths only; removing it changes what those paths compute".to_string(),
+                    );
+                }
+                out.push(finding);
             }
         }
     }
@@ -194,31 +215,150 @@ impl Q<'_> {
         }
     }
 
-    /// A hex or brick stagger: `if odd { c + 0.5 } else { c }` (or
-    /// `c += 0.5` on one branch) shifts half the rows by half a cell; the
-    /// join merges the sum with the unshifted value, so no value gets the
-    /// offset twice.
-    fn on_one_branch(&self, add: ValueId, base: ValueId) -> bool {
-        let base = strip_use(self.f, base);
+    /// A hex or brick stagger spelled as one expression: the sum (or a
+    /// value computed from it, a closure returning it) is merged with the
+    /// unshifted base by a phi or a call: `if odd { c + 0.5 } else { c }`,
+    /// `select(c, c + 0.5, odd)`, `odd.then(|| c + 0.5).unwrap_or(c)`,
+    /// `if odd { (c + 0.5) / w } else { c / w }`. No value gets the
+    /// offset twice; half the cells get it once.
+    fn merged_with_base(&self, add: ValueId, base: ValueId) -> bool {
+        let key = self.facts.keys[strip_use(self.f, base)];
         let mut frontier = vec![add];
-        for _ in 0..4 {
+        for _ in 0..6 {
             let mut next = Vec::new();
-            for v in frontier {
-                for &u in &self.facts.users[v] {
-                    match self.op(u) {
-                        Op::Use(_) => next.push(u),
-                        Op::Phi(ins)
-                            if ins
-                                .iter()
-                                .any(|&(_, x)| x != v && strip_use(self.f, x) == base) =>
+            for d in frontier {
+                for &u in &self.facts.users[d] {
+                    let op = self.op(u);
+                    let merged = match op {
+                        Op::Phi(ins) => ins
+                            .iter()
+                            .any(|&(_, x)| x != d && self.mentions(x, key, add, 0)),
+                        // A vector's parts are no alternatives.
+                        Op::Call(_, args)
+                            if !matches!(
+                                self.effect(u),
+                                Some(Effect::VectorNew | Effect::Splat)
+                            ) =>
                         {
-                            return true;
+                            args.iter()
+                                .any(|&a| a != d && self.mentions(a, key, add, 0))
                         }
-                        _ => {}
+                        _ => false,
+                    };
+                    if merged {
+                        return true;
+                    }
+                    if matches!(
+                        op,
+                        Op::Use(_)
+                            | Op::Cast(_)
+                            | Op::Unary(..)
+                            | Op::Binary(..)
+                            | Op::Lambda(_)
+                            | Op::Call(..)
+                    ) {
+                        next.push(u);
                     }
                 }
             }
             frontier = next;
+        }
+        false
+    }
+
+    /// `v` is the value of `key` or computed from it (not through the sum
+    /// `add`): `c`, `c / w`.
+    fn mentions(&self, v: ValueId, key: Key, add: ValueId, depth: usize) -> bool {
+        let v = strip_use(self.f, v);
+        if v == add || depth > 4 {
+            return false;
+        }
+        if self.facts.keys[v] == key {
+            return true;
+        }
+        match self.op(v) {
+            Op::Cast(x) | Op::Unary(_, x) => self.mentions(*x, key, add, depth + 1),
+            Op::Binary(_, a, b) => {
+                self.mentions(*a, key, add, depth + 1) || self.mentions(*b, key, add, depth + 1)
+            }
+            _ => false,
+        }
+    }
+
+    /// Where the sum is, against the paths from its base's definition:
+    /// `conditional` when a path from there returns without passing the
+    /// sum's block (a branch, an early return, a loop that may not run);
+    /// `stagger` when such a path also reads the unshifted base, as a hex
+    /// or brick stagger does (`if odd { c.x += 0.5; }`, `if odd { return
+    /// (c + 0.5) / w; } c / w`).
+    fn paths_around(&self, add: ValueId, base: ValueId) -> Paths {
+        let f = self.f;
+        let root = self.root_of(base);
+        let (from, at) = (f.values[root].block, f.values[add].block);
+        let mut paths = Paths::default();
+        if from == at {
+            return paths;
+        }
+        let mut reach = vec![false; f.blocks.len()];
+        reach[from] = true;
+        let mut stack = vec![from];
+        while let Some(b) = stack.pop() {
+            let t = &f.blocks[b].terminator;
+            paths.conditional |= matches!(t, Terminator::Return(_));
+            for s in t.successors() {
+                if s != at && !reach[s] {
+                    reach[s] = true;
+                    stack.push(s);
+                }
+            }
+        }
+        // Reads of the base on those paths, after the point where they part.
+        let mut reads = vec![root];
+        let mut seen = HashSet::new();
+        while let Some(r) = reads.pop() {
+            if !seen.insert(r) || seen.len() > 256 {
+                continue;
+            }
+            for &u in &self.facts.users[r] {
+                if matches!(self.op(u), Op::Use(_)) {
+                    reads.push(u);
+                    continue;
+                }
+                let b = f.values[u].block;
+                if u != add && reach[b] && !self.dominates(b, at) {
+                    paths.stagger = true;
+                    return paths;
+                }
+            }
+        }
+        paths
+    }
+
+    /// The value a base reads: through uses, field reads, casts, derefs.
+    fn root_of(&self, v: ValueId) -> ValueId {
+        let mut v = strip_use(self.f, v);
+        for _ in 0..8 {
+            match *self.op(v) {
+                Op::Field(x, _) | Op::Cast(x) | Op::Unary(UnOp::Deref, x) => {
+                    v = strip_use(self.f, x)
+                }
+                _ => break,
+            }
+        }
+        v
+    }
+
+    /// Block `a` dominates block `b`.
+    fn dominates(&self, a: BlockId, mut b: BlockId) -> bool {
+        let idom = &self.facts.idom;
+        for _ in 0..10_000 {
+            if a == b {
+                return true;
+            }
+            match idom.get(b) {
+                Some(&d) if d != b => b = d,
+                _ => return false,
+            }
         }
         false
     }
