@@ -84,6 +84,29 @@ pub fn spell(
             } else {
                 return None;
             };
+            // `c = c + 0.5`, `let c = c + 0.5`: dropping the term leaves
+            // a self-assignment (`clippy::self_assignment` denies it), so
+            // no fix.
+            let before = source.text.get(..sum.start)?.trim_end();
+            if let Some(lhs) = before.strip_suffix('=') {
+                if !lhs.ends_with(['=', '<', '>', '!']) {
+                    let target = lhs
+                        .rsplit([';', '{', '}', '\n'])
+                        .next()
+                        .unwrap_or("")
+                        .trim();
+                    let target = ["let ", "var ", "mut "]
+                        .iter()
+                        .fold(target, |t, p| t.strip_prefix(p).unwrap_or(t).trim_start());
+                    let target = match target.split_once(':') {
+                        Some((name, ty)) if !ty.starts_with(':') => name.trim_end(),
+                        _ => target,
+                    };
+                    if target == text(keep).trim() {
+                        return None;
+                    }
+                }
+            }
             Some((
                 "remove the second offset".to_string(),
                 vec![drop_term(source, *sum, keep)?],
