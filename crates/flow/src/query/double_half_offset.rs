@@ -376,13 +376,63 @@ impl Q<'_> {
             Op::Call(_, args) if self.effect(v) == Some(Effect::Convert) => args.first().copied(),
             _ => None,
         };
-        self.f.values[v].ty.is_float()
-            && converted.is_some_and(|x| {
-                let x = strip_use(self.f, x);
-                self.f.values[x].ty.is_int()
-                    && (matches!(self.facts.facts[x], Fact::Index(_))
-                        || matches!(self.op(x), Op::Param(_)))
-            })
+        self.f.values[v].ty.is_float() && converted.is_some_and(|x| self.pixel_integer(x, 0))
+    }
+
+    /// An integer that counts pixels: an index, a parameter or a field of
+    /// one (`pixel.x`, `p.0`), or whole pixels from one (`x0 + x`,
+    /// `width - 1 - x`); not a multiple or a shift of an index (`x * 2`,
+    /// a block's first pixel).
+    fn pixel_integer(&self, x: ValueId, depth: usize) -> bool {
+        let x = strip_use(self.f, x);
+        if depth > 6 {
+            return false;
+        }
+        if matches!(&self.facts.facts[x], Fact::Index(i) if !i.float) {
+            return true;
+        }
+        let ty = self.f.values[x].ty;
+        match *self.op(x) {
+            // A field of a struct or tuple the front end cannot type.
+            Op::Field(a, _) => !ty.is_float() && self.of_param(a, depth + 1),
+            _ if !ty.is_int() => false,
+            Op::Param(_) => true,
+            Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
+                (self.pixel_integer(a, depth + 1) && self.whole(b, depth + 1))
+                    || (self.whole(a, depth + 1) && self.pixel_integer(b, depth + 1))
+            }
+            _ => false,
+        }
+    }
+
+    /// A parameter, through derefs and field reads (`&Px`, `self.pos`).
+    fn of_param(&self, v: ValueId, depth: usize) -> bool {
+        let v = strip_use(self.f, v);
+        depth <= 6
+            && match *self.op(v) {
+                Op::Param(_) => true,
+                Op::Unary(UnOp::Deref, a) | Op::Field(a, _) => self.of_param(a, depth + 1),
+                _ => false,
+            }
+    }
+
+    /// A whole number of pixels: a pixel integer, an integer constant, a
+    /// global, or a sum or difference of them (`width - 1`).
+    fn whole(&self, x: ValueId, depth: usize) -> bool {
+        let x = strip_use(self.f, x);
+        if depth > 6 {
+            return false;
+        }
+        if self.constant(x).is_some_and(|c| c.fract() == 0.0) || self.pixel_integer(x, depth) {
+            return true;
+        }
+        match *self.op(x) {
+            Op::Global(_) => self.f.values[x].ty.is_int(),
+            Op::Binary(BinOp::Add | BinOp::Sub, a, b) => {
+                self.whole(a, depth + 1) && self.whole(b, depth + 1)
+            }
+            _ => false,
+        }
     }
 
     /// RTIOW v4's camera with v3's loop: `(i as f64 + 0.5) * du` added to
