@@ -371,6 +371,15 @@ impl Q<'_> {
         {
             return true;
         }
+        // `Vec2::new(x as f32, y as f32)`: a vector of converted indices.
+        if let Op::Construct(parts) | Op::Call(_, parts) = self.op(v) {
+            if parts.len() >= 2
+                && (matches!(self.op(v), Op::Construct(_))
+                    || self.effect(v) == Some(Effect::VectorNew))
+            {
+                return parts.iter().all(|&p| self.integer_as_float(p));
+            }
+        }
         let converted = match self.op(v) {
             Op::Cast(x) => Some(*x),
             Op::Call(_, args) if self.effect(v) == Some(Effect::Convert) => args.first().copied(),
