@@ -116,15 +116,7 @@ fn gathering_params(m: &Module, facts: &ModuleFacts) -> Vec<Vec<bool>> {
 impl Q<'_> {
     /// `0.5`, `Vec2::splat(0.5)`, `vec2(0.5, 0.5)`, `vec2<f32>(0.5)`.
     fn is_half(&self, v: ValueId) -> bool {
-        if self.constant(v) == Some(0.5) {
-            return true;
-        }
-        match (self.op(v), self.effect(v)) {
-            (Op::Call(_, args), Some(Effect::Splat | Effect::VectorNew)) => {
-                !args.is_empty() && args.iter().all(|a| self.constant(*a) == Some(0.5))
-            }
-            _ => false,
-        }
+        self.constant(v) == Some(0.5)
     }
 
     /// Why `v` is already at pixel centers: an integer (converted to

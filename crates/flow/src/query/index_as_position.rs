@@ -182,7 +182,7 @@ impl Q<'_> {
                     Op::Binary(_, a, b) => Some(if *a == x { *b } else { *a }),
                     _ => None,
                 };
-                let half = other.is_some_and(|o| self.const_value(o) == Some(0.5));
+                let half = other.is_some_and(|o| self.constant(o) == Some(0.5));
                 let is_center = other.is_some_and(|o| self.is_center(o));
                 let float = self.f.values[u].ty.is_float();
                 let mut follow = |still: bool| stack.push((u, still, depth + 1));
@@ -360,29 +360,6 @@ impl Q<'_> {
             Op::Binary(BinOp::Sub, a, b) => strip(*a) == p && floored_of(*b) == Some(p),
             _ => false,
         })
-    }
-
-    fn const_value(&self, v: ValueId) -> Option<f64> {
-        match self.op(v) {
-            Op::Const(c) => Some(*c),
-            Op::Use(x) | Op::Cast(x) => self.const_value(*x),
-            Op::Call(..) if self.effect(v) == Some(Effect::Splat) => match self.op(v) {
-                Op::Call(_, args) => args.last().and_then(|a| self.const_value(*a)),
-                _ => None,
-            },
-            Op::Construct(parts) | Op::Call(_, parts)
-                if !parts.is_empty()
-                    && (matches!(self.op(v), Op::Construct(_))
-                        || self.effect(v) == Some(Effect::VectorNew)) =>
-            {
-                let first = self.const_value(parts[0])?;
-                parts
-                    .iter()
-                    .all(|p| self.const_value(*p) == Some(first))
-                    .then_some(first)
-            }
-            _ => None,
-        }
     }
 
     fn divided_by_extent(&self, v: ValueId, extents: &[Key], depth: usize) -> bool {
@@ -574,7 +551,7 @@ impl Q<'_> {
                         self.f.values[u].ty.is_float()
                             && (self.integer_valued(other, 0)
                                 || self
-                                    .const_value(other)
+                                    .constant(other)
                                     .is_some_and(|k| k != 0.0 && k.fract() == 0.0))
                     }
                     Op::Construct(parts) => parts.iter().all(|p| family[*p]),
@@ -698,7 +675,7 @@ impl Q<'_> {
                 // A literal or a module's integer constant
                 // (`PIXELS_PER_THREAD`).
                 let stride = |c: ValueId| {
-                    self.const_value(c)
+                    self.constant(c)
                         .is_some_and(|k| k >= 1.0 && k.fract() == 0.0)
                         || (matches!(
                             self.op(crate::analysis::strip_use(self.f, c)),
@@ -729,7 +706,7 @@ impl Q<'_> {
             return false;
         };
         let other = if *a == w { *b } else { *a };
-        self.const_value(other) == Some(0.5) && self.f.values[u].ty.is_float()
+        self.constant(other) == Some(0.5) && self.f.values[u].ty.is_float()
     }
 
     /// `u` uses `w` (a member of the position `v`'s family) as a point of
@@ -741,7 +718,7 @@ impl Q<'_> {
         let plain_other = |o: ValueId| {
             !family[o]
                 && !self.const_of(o)
-                && self.const_value(o).is_none()
+                && self.constant(o).is_none()
                 && !self.vector_constant(o)
                 && !self.integer_valued(o, 0)
                 && self.pixel_position(o).is_none()
@@ -923,9 +900,9 @@ impl Q<'_> {
     fn center_of_extents(&self, c: ValueId, indices: &[Index], m: &Module) -> bool {
         let c = crate::analysis::strip_use(self.f, c);
         let halved = match self.op(c) {
-            Op::Binary(BinOp::Div, e, two) if self.const_value(*two) == Some(2.0) => *e,
-            Op::Binary(BinOp::Mul, a, b) if self.const_value(*b) == Some(0.5) => *a,
-            Op::Binary(BinOp::Mul, a, b) if self.const_value(*a) == Some(0.5) => *b,
+            Op::Binary(BinOp::Div, e, two) if self.constant(*two) == Some(2.0) => *e,
+            Op::Binary(BinOp::Mul, a, b) if self.constant(*b) == Some(0.5) => *a,
+            Op::Binary(BinOp::Mul, a, b) if self.constant(*a) == Some(0.5) => *b,
             _ => return false,
         };
         let e = crate::analysis::strip_use(self.f, halved);
@@ -1015,7 +992,7 @@ impl Q<'_> {
                         } else {
                             a
                         };
-                        if self.const_value(other) == Some(0.5) {
+                        if self.constant(other) == Some(0.5) {
                             return true;
                         }
                     }

@@ -369,12 +369,37 @@ impl Q<'_> {
         })
     }
 
-    pub(crate) fn const_of(&self, v: ValueId) -> bool {
+    /// The value of a constant, the one reader of constants the queries
+    /// share: a literal through reads, conversions and negations, or a
+    /// vector of one constant (`vec2(0.5, 0.5)`, `Vec2::splat(0.5)`,
+    /// WGSL's `vec2<f32>(0.5)`, a splat of a scalar operand).
+    pub(crate) fn constant(&self, v: ValueId) -> Option<f64> {
         match self.op(v) {
-            Op::Const(_) => true,
-            Op::Use(x) | Op::Cast(x) | Op::Unary(UnOp::Neg, x) => self.const_of(*x),
-            _ => false,
+            Op::Const(c) => Some(*c),
+            Op::Use(x) | Op::Cast(x) => self.constant(*x),
+            Op::Unary(UnOp::Neg, x) => self.constant(*x).map(|c| -c),
+            Op::Construct(parts) => self.one_constant(parts),
+            Op::Call(_, parts)
+                if matches!(self.effect(v), Some(Effect::Splat | Effect::VectorNew)) =>
+            {
+                self.one_constant(parts)
+            }
+            _ => None,
         }
+    }
+
+    /// The constant every one of `parts` is.
+    fn one_constant(&self, parts: &[ValueId]) -> Option<f64> {
+        let first = self.constant(*parts.first()?)?;
+        parts[1..]
+            .iter()
+            .all(|p| self.constant(*p) == Some(first))
+            .then_some(first)
+    }
+
+    /// `v` is a constant (see [`Q::constant`]).
+    pub(crate) fn const_of(&self, v: ValueId) -> bool {
+        self.constant(v).is_some()
     }
 
     /// Which values are computed from constants and `root` only, in one

@@ -321,21 +321,4 @@ impl Q<'_> {
             _ => None,
         }
     }
-
-    /// The value of a constant (through reads, conversions and splats).
-    pub(crate) fn constant(&self, v: ValueId) -> Option<f64> {
-        match self.op(v) {
-            Op::Const(c) => Some(*c),
-            Op::Use(x) | Op::Cast(x) => self.constant(*x),
-            Op::Unary(UnOp::Neg, x) => self.constant(*x).map(|c| -c),
-            Op::Construct(parts) if !parts.is_empty() => {
-                let first = self.constant(parts[0])?;
-                parts[1..]
-                    .iter()
-                    .all(|p| self.constant(*p) == Some(first))
-                    .then_some(first)
-            }
-            _ => None,
-        }
-    }
 }
