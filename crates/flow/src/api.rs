@@ -72,6 +72,12 @@ pub enum Effect {
     Sample,
     /// Writes a pixel (`put_pixel(x, y, c)`, `textureStore`).
     Store,
+    /// Integer arithmetic that wraps on overflow (`a.wrapping_mul(b)`): the
+    /// operator, receiver first.
+    Wrapping(crate::ir::BinOp),
+    /// A hash of its arguments (`v.hash(&mut hasher)`): what it returns or
+    /// writes says nothing about where they lie.
+    Hash,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -192,6 +198,7 @@ const PATHS: &[(&str, Effect)] = &[
     ("distance", Effect::Distance),
     ("sin", Effect::Periodic),
     ("cos", Effect::Periodic),
+    ("hash", Effect::Hash),
     (HUE_FIELD, Effect::Hue),
     ("Hsva::new", Effect::Hue),
     ("HsvaGamma::new", Effect::Hue),
@@ -293,6 +300,12 @@ const METHODS: &[(&str, Effect)] = &[
     ("sin", Effect::Periodic),
     ("cos", Effect::Periodic),
     ("sin_cos", Effect::Periodic),
+    ("hash", Effect::Hash),
+    ("wrapping_add", Effect::Wrapping(crate::ir::BinOp::Add)),
+    ("wrapping_sub", Effect::Wrapping(crate::ir::BinOp::Sub)),
+    ("wrapping_mul", Effect::Wrapping(crate::ir::BinOp::Mul)),
+    ("wrapping_shl", Effect::Wrapping(crate::ir::BinOp::Shl)),
+    ("wrapping_shr", Effect::Wrapping(crate::ir::BinOp::Shr)),
     ("get_pixel", Effect::Load),
     ("get_pixel_mut", Effect::Load),
     ("put_pixel", Effect::Store),
@@ -512,9 +525,10 @@ pub fn method_type(name: &str, recv: Ty, turbofish: Option<Ty>) -> Ty {
         },
         Some(Effect::RandomUnit | Effect::RandomRange) => turbofish.unwrap_or(Ty::UNKNOWN),
         Some(Effect::Distance) => Ty::FLOAT,
+        Some(Effect::Wrapping(_)) => recv,
         _ => match name {
-            "clone" | "to_owned" | "saturating_sub" | "saturating_add" | "wrapping_sub"
-            | "wrapping_add" | "powi" | "powf" | "sqrt" | "signum" | "div_euclid" => recv,
+            "clone" | "to_owned" | "saturating_sub" | "saturating_add" | "powi" | "powf"
+            | "sqrt" | "signum" | "div_euclid" => recv,
             _ => Ty::UNKNOWN,
         },
     }

@@ -796,8 +796,8 @@ impl Q<'_> {
 
     /// The whole cell `v` is cut to (`v as i32`, `v.floor() as i32`) is
     /// hashed, here or in the file's functions it is passed to: mixed by
-    /// bit operations, a wrapping multiply or a multiply by a large
-    /// constant, or fed to a sine. Value noise, not a grid of cells.
+    /// a multiply by a large odd constant, an xor-shift, a hash function
+    /// or a sine. Value noise, not a grid of cells.
     fn cell_hashed(&self, v: ValueId, m: &Module, facts: &ModuleFacts, depth: usize) -> bool {
         let mut cells = Vec::new();
         for r in self.reads_of(v) {
@@ -826,6 +826,8 @@ impl Q<'_> {
     }
 
     /// An integer derived from `v` reaches a hash (see [`Q::cell_hashed`]).
+    /// A wrap (`c & (w - 1)`, `c % w`), a shift or a sum is followed, not
+    /// taken for one: the cell is still a cell after it.
     fn mixed(
         &self,
         v: ValueId,
@@ -839,23 +841,28 @@ impl Q<'_> {
         }
         seen.push(v);
         self.facts.users[v].iter().any(|&u| match self.op(u) {
-            Op::Binary(
-                BinOp::BitXor | BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr,
-                ..,
-            ) => true,
+            Op::Binary(BinOp::BitXor, a, b) => {
+                let other = if *a == v { *b } else { *a };
+                self.xor_shift(v, other) || self.mixed(u, m, facts, depth, seen)
+            }
             Op::Binary(BinOp::Mul, a, b) => {
                 let other = if *a == v { *b } else { *a };
-                self.constant(other).is_some_and(|k| k.abs() >= 65536.0)
-                    || self.mixed(u, m, facts, depth, seen)
+                self.hash_multiplier(other) || self.mixed(u, m, facts, depth, seen)
             }
-            Op::Binary(BinOp::Add | BinOp::Sub, ..)
+            Op::Binary(
+                BinOp::Add
+                | BinOp::Sub
+                | BinOp::Rem
+                | BinOp::BitAnd
+                | BinOp::BitOr
+                | BinOp::Shl
+                | BinOp::Shr,
+                ..,
+            )
             | Op::Use(_)
             | Op::Cast(_)
             | Op::Construct(_)
             | Op::Field(..) => self.mixed(u, m, facts, depth, seen),
-            Op::Call(Callee::Method(name), args) if args.first() == Some(&v) => {
-                name.starts_with("wrapping_") || self.mixed(u, m, facts, depth, seen)
-            }
             Op::Call(Callee::Local(callee), args) => {
                 let q = Q {
                     f: &m.functions[*callee],
@@ -867,13 +874,48 @@ impl Q<'_> {
                             .is_some_and(|p| q.mixed(p, m, facts, depth + 1, &mut Vec::new()))
                 })
             }
-            Op::Call(..) => match self.effect(u) {
-                Some(Effect::Periodic) => true,
-                Some(Effect::VectorNew | Effect::Convert) => self.mixed(u, m, facts, depth, seen),
+            Op::Call(_, args) => match self.effect(u) {
+                Some(Effect::Periodic | Effect::Hash) => true,
+                Some(Effect::Wrapping(BinOp::Mul))
+                    if args.iter().any(|&a| a != v && self.hash_multiplier(a)) =>
+                {
+                    true
+                }
+                Some(
+                    Effect::Wrapping(_) | Effect::VectorNew | Effect::Convert | Effect::RemEuclid,
+                ) => self.mixed(u, m, facts, depth, seen),
                 _ => false,
             },
             _ => false,
         })
+    }
+
+    /// A multiplier of a multiplicative hash: a large odd integer
+    /// constant (`374761393`, `0x9E3779B9`; above 2^53 a constant's parity
+    /// is lost in `f64`). A multiple of a power of two packs, not mixes.
+    fn hash_multiplier(&self, k: ValueId) -> bool {
+        self.constant(k).is_some_and(|k| {
+            let k = k.abs();
+            k >= 65536.0 && k.fract() == 0.0 && (k >= 9007199254740992.0 || k % 2.0 == 1.0)
+        })
+    }
+
+    /// `h ^ (h >> 13)`, `(h << 5) ^ h`: `x` xored with a shift of itself.
+    fn xor_shift(&self, x: ValueId, other: ValueId) -> bool {
+        let shift_of = |s: ValueId, base: ValueId| {
+            matches!(
+                self.op(strip_use(self.f, s)),
+                Op::Binary(BinOp::Shl | BinOp::Shr, a, _)
+                    if strip_use(self.f, *a) == strip_use(self.f, base)
+            ) || matches!(
+                self.effect(strip_use(self.f, s)),
+                Some(Effect::Wrapping(BinOp::Shl | BinOp::Shr))
+            ) && matches!(
+                self.op(strip_use(self.f, s)),
+                Op::Call(_, args) if args.first().is_some_and(|a| strip_use(self.f, *a) == strip_use(self.f, base))
+            )
+        };
+        shift_of(other, x) || shift_of(x, other)
     }
 
     /// `v` and the reads of it.
