@@ -780,7 +780,7 @@ impl Q<'_> {
                     args.get(n).is_some_and(|&a| match &gf.facts[a] {
                         Fact::Index(i) => i
                             .extent
-                            .is_some_and(|e| !args.iter().any(|&b| gf.keys[b] == e)),
+                            .is_some_and(|e| !args.iter().any(|&b| carries(g, gf, b, e, 0))),
                         _ => false,
                     })
                 }
@@ -997,4 +997,34 @@ impl Q<'_> {
             _ => false,
         })
     }
+}
+
+/// The argument `b` of a call in `g` is the extent `e`, or a struct, tuple
+/// or vector built from it (`Size { w, h }`, `(w, h)`, `UVec2::new(w, h)`):
+/// the callee gets the extent as a field.
+fn carries(
+    g: &Function,
+    gf: &crate::analysis::FunctionFacts,
+    b: ValueId,
+    e: Key,
+    depth: usize,
+) -> bool {
+    if gf.keys[b] == e {
+        return true;
+    }
+    if depth > 3 {
+        return false;
+    }
+    let b = strip_use(g, b);
+    let parts = match &g.values[b].op {
+        Op::Construct(parts) => parts,
+        Op::Unary(UnOp::Ref, x) => return carries(g, gf, *x, e, depth + 1),
+        Op::Call(Callee::Path(p), parts)
+            if crate::api::path_effect(p) == Some(Effect::VectorNew) =>
+        {
+            parts
+        }
+        _ => return false,
+    };
+    parts.iter().any(|&p| carries(g, gf, p, e, depth + 1))
 }
