@@ -121,9 +121,16 @@ impl Q<'_> {
         if self.effect(at) != Some(Effect::Distance) && !self.reaches_pixel_use(at) {
             return None;
         }
-        if matches!(self.op(at), Op::Binary(BinOp::Sub, ..)) && self.half_added_after(at) {
-            return None;
-        }
+        // The half added to the difference on the way to what measures
+        // it (`x - cx + 0.5`): the center measured after all. Added to
+        // another use only, the fix would move that use too.
+        let shifted_elsewhere = match self.op(at) {
+            Op::Binary(BinOp::Sub, ..) => match self.shifted_after(at, BinOp::Add) {
+                (true, false) => return None,
+                (shifted, _) => shifted,
+            },
+            _ => false,
+        };
         let name = self.name(index);
         let mut labels = self.labels(index);
         labels.push(Evidence {
@@ -134,6 +141,9 @@ impl Q<'_> {
         let mut notes = vec![
             "measured from the center at extent / 2, pixel 0 and pixel extent - 1 are not symmetric: the result is off by half a pixel".to_string(),
         ];
+        if shifted_elsewhere {
+            notes.push("the fix is unsafe: another use of the difference adds the half itself, and would get it twice".to_string());
+        }
         let fix = match self.sampling_convention(at) {
             Some((Convention::IntegerCenters, evidence)) => {
                 labels.push(Evidence {
@@ -159,7 +169,7 @@ impl Q<'_> {
             labels,
             notes,
             fix,
-            fix_is_safe: self.is_pixel(index),
+            fix_is_safe: self.is_pixel(index) && !shifted_elsewhere,
         })
     }
 
@@ -262,30 +272,33 @@ impl Q<'_> {
                 return true;
             }
             for &u in &self.facts.users[x] {
-                let pixel_use = match self.op(u) {
-                    Op::Binary(op, ..) => op.is_comparison(),
-                    Op::Index(_, i) => *i == x,
-                    Op::Call(_, args) => match self.effect(u) {
-                        Some(Effect::Distance | Effect::Load | Effect::Store | Effect::Sample) => {
-                            true
-                        }
-                        Some(Effect::NonNegative) => args
-                            .first()
-                            .is_some_and(|a| self.f.values[*a].ty.width >= 2),
-                        _ => false,
-                    },
-                    Op::Opaque(parts) => {
-                        parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
-                    }
-                    _ => false,
-                };
-                if pixel_use {
+                if self.pixel_use(u, x) {
                     return true;
                 }
                 stack.push((u, depth + 1));
             }
         }
         false
+    }
+
+    /// `u` uses `x` in the image's own pixel space itself (see
+    /// [`Q::reaches_pixel_use`]).
+    fn pixel_use(&self, u: ValueId, x: ValueId) -> bool {
+        match self.op(u) {
+            Op::Binary(op, ..) => op.is_comparison(),
+            Op::Index(_, i) => *i == x,
+            Op::Call(_, args) => match self.effect(u) {
+                Some(Effect::Distance | Effect::Load | Effect::Store | Effect::Sample) => true,
+                Some(Effect::NonNegative) => args
+                    .first()
+                    .is_some_and(|a| self.f.values[*a].ty.width >= 2),
+                _ => false,
+            },
+            Op::Opaque(parts) => {
+                parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
+            }
+            _ => false,
+        }
     }
 
     /// `x` is the body's value of a closure passed to `from_fn`: the pixel.
@@ -966,41 +979,43 @@ impl Q<'_> {
     /// The difference `v` (index minus center) gets the half right after
     /// (`x - cx + 0.5`): the pixel's center measured after all.
     fn half_added_after(&self, v: ValueId) -> bool {
-        self.shifted_after(v, BinOp::Add)
+        self.shifted_after(v, BinOp::Add) == (true, false)
     }
 
     /// The reflection `v` (center minus index) loses the half right after
     /// (`cx - x - 0.5`).
     fn half_subtracted_after(&self, v: ValueId) -> bool {
-        self.shifted_after(v, BinOp::Sub)
+        self.shifted_after(v, BinOp::Sub) == (true, false)
     }
 
-    fn shifted_after(&self, v: ValueId, by: BinOp) -> bool {
+    /// Whether some use of the difference `v` shifts it by `0.5` (`by`),
+    /// and whether another use takes the unshifted `v` to a pixel use
+    /// (`let c = d + 0.5` beside `d * d < r2` measures `d`, not `c`). The
+    /// half is taken into account only when it is on the way to every
+    /// measure: `(true, false)`.
+    fn shifted_after(&self, v: ValueId, by: BinOp) -> (bool, bool) {
         let mut reads = vec![v];
         let mut i = 0;
+        let (mut shifted, mut measured) = (false, false);
         while i < reads.len() && reads.len() < 32 {
             let x = reads[i];
             i += 1;
+            measured |= x != v && self.returned_from_from_fn(x);
             for &u in &self.facts.users[x] {
                 match *self.op(u) {
                     Op::Use(_) => reads.push(u),
-                    Op::Binary(op, a, b) if op == by => {
-                        let other = if a == x {
-                            b
-                        } else if by == BinOp::Sub {
-                            continue;
-                        } else {
-                            a
-                        };
-                        if self.constant(other) == Some(0.5) {
-                            return true;
-                        }
+                    Op::Binary(op, a, b)
+                        if op == by
+                            && (a == x || by == BinOp::Add)
+                            && self.constant(if a == x { b } else { a }) == Some(0.5) =>
+                    {
+                        shifted = true
                     }
-                    _ => {}
+                    _ => measured |= self.pixel_use(u, x) || self.reaches_pixel_use(u),
                 }
             }
         }
-        false
+        (shifted, measured)
     }
 
     /// `v` reads the method's receiver `self`.
