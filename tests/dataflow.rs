@@ -584,7 +584,9 @@ pub fn g(size: UVec2) -> Vec<f32> {
     }
     out
 }",
-        &["6:index-as-position", "15:index-as-position"],
+        // `g` pushes its values with nothing else to say they are
+        // pixels: its names alone are no finding.
+        &["6:index-as-position"],
     );
 }
 

@@ -25,11 +25,11 @@ pub fn halo(img: &mut GrayImage) {
 
 pub fn falloff(size: UVec2) -> Vec<f32> {
     let mid = size.as_vec2() / 2.0;
-    let mut out = Vec::with_capacity((size.x * size.y) as usize);
+    let mut out = vec![0.0; (size.x * size.y) as usize];
     for y in 0..size.y {
         for x in 0..size.x {
             let r = (Vec2::new(x as f32, y as f32) - mid).length(); //~ index-as-position
-            out.push(1.0 / (1.0 + r));
+            out[(y * size.x + x) as usize] = 1.0 / (1.0 + r);
         }
     }
     out

@@ -97,7 +97,13 @@ impl Q<'_> {
             };
             let same = i.extent == Some(*extent)
                 || (i.extent.is_none() && self.facts.api_extents.contains(extent));
-            let pixel = self.is_pixel(i) || names::is_pixel_index_name(&self.name(i));
+            // A name alone (`x` over `0..GRID_W`, a grid of world cells)
+            // is no pixel: it needs an image's extent or a pixel API too.
+            let pixel = self.is_pixel(i)
+                || (names::is_pixel_index_name(&self.name(i))
+                    && (self.proven_extent(*extent)
+                        || self.reaches_pixel_api(at)
+                        || self.stored_at(i.root)));
             if !i.float || i.offset != Offset::Exact(0.0) || !same || !pixel {
                 return None;
             }
@@ -336,6 +342,71 @@ impl Q<'_> {
             Op::Binary(BinOp::Add | BinOp::Mul | BinOp::Sub, a, b) => {
                 self.computed_from_pixel_index(*a, depth + 1)
                     || self.computed_from_pixel_index(*b, depth + 1)
+            }
+            _ => false,
+        }
+    }
+
+    /// What is computed from `v` reads, writes or samples a pixel, is
+    /// stored in a buffer element at a pixel index, or is returned from
+    /// `from_fn`'s closure as the pixel: unlike a comparison or a
+    /// distance, evidence that the space is an image's.
+    fn reaches_pixel_api(&self, v: ValueId) -> bool {
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![(v, 0usize)];
+        while let Some((x, depth)) = stack.pop() {
+            if depth > 16 || !seen.insert(x) {
+                continue;
+            }
+            if self.returned_from_from_fn(x) {
+                return true;
+            }
+            for &u in &self.facts.users[x] {
+                let pixel_api = match self.op(u) {
+                    Op::Call(..) => matches!(
+                        self.effect(u),
+                        Some(Effect::Load | Effect::Store | Effect::Sample)
+                    ),
+                    Op::Opaque(parts) => {
+                        parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
+                    }
+                    _ => false,
+                };
+                if pixel_api {
+                    return true;
+                }
+                stack.push((u, depth + 1));
+            }
+        }
+        false
+    }
+
+    /// The function stores into a buffer element at a subscript computed
+    /// from the index `root` (`buf[x] = 255` under a test of the
+    /// position): the index addresses a buffer's pixels.
+    fn stored_at(&self, root: ValueId) -> bool {
+        let key = self.facts.keys[root];
+        self.f.values.iter().any(|val| match &val.op {
+            Op::Opaque(parts) if parts.len() == 2 => match self.op(parts[0]) {
+                Op::Index(_, s) => self.subscript_of(*s, key, 0),
+                _ => false,
+            },
+            _ => false,
+        })
+    }
+
+    /// The subscript `v` is computed from the value of key `key`.
+    fn subscript_of(&self, v: ValueId, key: Key, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
+        if self.facts.keys[v] == key {
+            return true;
+        }
+        match self.op(v) {
+            Op::Use(x) | Op::Cast(x) => self.subscript_of(*x, key, depth + 1),
+            Op::Binary(BinOp::Add | BinOp::Mul | BinOp::Sub, a, b) => {
+                self.subscript_of(*a, key, depth + 1) || self.subscript_of(*b, key, depth + 1)
             }
             _ => false,
         }
