@@ -314,8 +314,17 @@ const METHODS: &[(&str, Effect)] = &[
     // bevy's `Image`: `pixel_bytes_mut(UVec3::new(x, y, 0))`.
     ("pixel_bytes", Effect::Load),
     ("pixel_bytes_mut", Effect::Load),
-    ("get_color_at", Effect::Load),
-    ("set_color_at", Effect::Store),
+];
+
+/// Methods of one library type, which mean what they say only on a
+/// receiver of that type: a front end that resolves the receiver's type to
+/// `(crate, type)` (its path's first and last segments) calls the method
+/// `type::method` (`Image::get_color_at`). The same name on any other
+/// receiver (a colour ramp's `get_color_at(i, ..)`) means nothing here.
+const TYPED_METHODS: &[(&str, &str, &str, Effect)] = &[
+    // bevy's `Image`: `get_color_at(x, y)`, `set_color_at(x, y, color)`.
+    ("bevy", "Image", "get_color_at", Effect::Load),
+    ("bevy", "Image", "set_color_at", Effect::Store),
 ];
 
 /// Colour types whose struct literal has a hue field (egui's `Hsva { h, .. }`,
@@ -376,7 +385,27 @@ pub fn is_gather(path: &str) -> bool {
 }
 
 pub fn method_effect(name: &str) -> Option<Effect> {
-    METHODS.iter().find(|(m, _)| *m == name).map(|(_, e)| *e)
+    match name.split_once("::") {
+        None => METHODS.iter().find(|(m, _)| *m == name).map(|(_, e)| *e),
+        Some((ty, method)) => TYPED_METHODS
+            .iter()
+            .find(|(_, t, m, _)| *t == ty && *m == method)
+            .map(|(.., e)| *e),
+    }
+}
+
+/// The method `recv.name(…)` calls when the receiver's type is the
+/// resolved path `ty` (`bevy::prelude::Image`, `bevy_image::Image`), if
+/// it is one of [`TYPED_METHODS`]: its name for [`method_effect`].
+pub fn typed_method(ty: &str, name: &str) -> Option<String> {
+    let first = ty.split("::").next().unwrap_or(ty);
+    let last = ty.rsplit("::").next().unwrap_or(ty);
+    TYPED_METHODS
+        .iter()
+        .find(|(krate, t, m, _)| {
+            *m == name && *t == last && (first == *krate || first.starts_with(&format!("{krate}_")))
+        })
+        .map(|(_, t, m, _)| format!("{t}::{m}"))
 }
 
 /// A type written by name: Rust's numeric types, glam's vectors, WGSL's

@@ -203,6 +203,8 @@ pub fn lower_into(
             aggregates: HashMap::new(),
             block: 0,
             lambda_depth: 0,
+            nominal: HashMap::new(),
+            var_nominal: HashMap::new(),
         };
         for (i, input) in sig.inputs.iter().enumerate() {
             match input {
@@ -218,6 +220,9 @@ pub fn lower_into(
                         annotated: true,
                     });
                     let v = l.b.push(0, Op::Param(n), ty, pspan);
+                    if let Some(t) = l.type_path(&pt.ty) {
+                        l.nominal.insert(v, t);
+                    }
                     l.b.set_name(v, &name);
                     l.bind_pat(&pt.pat, v);
                 }
@@ -354,9 +359,17 @@ fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(Str
                 collect_use(t, prefix, out);
             }
         }
-        syn::UseTree::Glob(_) => {}
+        // `use bevy::prelude::*`: under a key no identifier has, for
+        // the types a glob may bring in (see `Lowerer::type_path`).
+        syn::UseTree::Glob(_) => {
+            let path = prefix.join("::");
+            out.push((format!("{GLOB}{path}"), path));
+        }
     }
 }
+
+/// The prefix of a glob import's key among the `use` entries.
+const GLOB: &str = "*";
 
 fn pat_name(p: &syn::Pat) -> Option<String> {
     match p {
@@ -433,6 +446,15 @@ struct Lowerer<'a> {
     /// The block being filled.
     block: usize,
     lambda_depth: usize,
+    /// The type some values are known to have, as a path resolved through
+    /// the `use` items with its type argument (`bevy::prelude::Image`,
+    /// `bevy::prelude::Assets<bevy::prelude::Image>`): from annotations,
+    /// constructors `T::new(…)` and the getters of a container. Only
+    /// methods of one library type ask it (`api::typed_method`).
+    nominal: HashMap<ValueId, String>,
+    /// The same for locals, by variable: a read in a loop is a phi until
+    /// the loop's blocks are sealed.
+    var_nominal: HashMap<Var, String>,
 }
 
 impl Lowerer<'_> {
@@ -455,6 +477,9 @@ impl Lowerer<'_> {
     fn declare(&mut self, name: &str, value: ValueId) {
         let ty = self.ty(value);
         let var = self.b.new_var(ty, Some(name.to_string()));
+        if let Some(t) = self.nominal_of(value).cloned() {
+            self.var_nominal.insert(var, t);
+        }
         self.b.def(self.block, var, value);
         self.b.set_name(value, name);
         self.scopes
@@ -472,6 +497,94 @@ impl Lowerer<'_> {
 
     fn opaque(&mut self, operands: Vec<ValueId>, span: Span) -> ValueId {
         self.push(Op::Opaque(operands), Ty::UNKNOWN, span)
+    }
+
+    /// A type as a resolved path with its first type argument
+    /// (`Assets<Image>`), through references and the wrappers that deref
+    /// or unwrap to it (`ResMut<T>`, `&mut T`, `Option<T>`).
+    fn type_path(&self, ty: &syn::Type) -> Option<String> {
+        match ty {
+            syn::Type::Reference(r) => self.type_path(&r.elem),
+            syn::Type::Paren(p) => self.type_path(&p.elem),
+            syn::Type::Group(g) => self.type_path(&g.elem),
+            syn::Type::Path(p) if p.qself.is_none() => {
+                let last = p.path.segments.last()?;
+                let arg = match &last.arguments {
+                    syn::PathArguments::AngleBracketed(a) => a.args.iter().find_map(|g| match g {
+                        syn::GenericArgument::Type(t) => Some(t),
+                        _ => None,
+                    }),
+                    _ => None,
+                };
+                let inner = arg.and_then(|a| self.type_path(a));
+                match last.ident.to_string().as_str() {
+                    "Res" | "ResMut" | "Mut" | "Ref" | "RefMut" | "Box" | "Rc" | "Arc"
+                    | "Option" => inner,
+                    _ => {
+                        let path = self.resolve_type(&p.path);
+                        Some(match inner {
+                            Some(inner) => format!("{path}<{inner}>"),
+                            None => path,
+                        })
+                    }
+                }
+            }
+            _ => None,
+        }
+    }
+
+    /// A type's path through the `use` items; a single name no `use`
+    /// names, through the file's glob import (the first, when several).
+    fn resolve_type(&self, path: &syn::Path) -> String {
+        let resolved = self.resolve_path(path);
+        if path.segments.len() != 1 || self.scope.uses.contains_key(&resolved) {
+            return resolved;
+        }
+        let mut globs: Vec<&String> = self
+            .scope
+            .uses
+            .iter()
+            .filter(|(k, _)| k.starts_with(GLOB))
+            .map(|(_, v)| v)
+            .collect();
+        globs.sort();
+        match globs.first() {
+            Some(g) => format!("{g}::{resolved}"),
+            None => resolved,
+        }
+    }
+
+    /// The type known for the value `v` of the expression `e`: a local's
+    /// (through parentheses, references and dereferences), or `v`'s.
+    fn expr_nominal(&self, e: &syn::Expr, v: ValueId) -> Option<String> {
+        match e {
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                let var = self.lookup(&p.path.segments[0].ident.to_string())?;
+                self.var_nominal.get(&var).cloned()
+            }
+            syn::Expr::Paren(p) => self.expr_nominal(&p.expr, v),
+            syn::Expr::Reference(r) => self.expr_nominal(&r.expr, v),
+            syn::Expr::Unary(u) if matches!(u.op, syn::UnOp::Deref(_)) => {
+                self.expr_nominal(&u.expr, v)
+            }
+            _ => self.nominal_of(v).cloned(),
+        }
+    }
+
+    /// The type [`Lowerer::nominal`] knows for `v`, through reads,
+    /// references, dereferences and `?` or `if let Some(x)` unwraps.
+    fn nominal_of(&self, mut v: ValueId) -> Option<&String> {
+        for _ in 0..8 {
+            if let Some(t) = self.nominal.get(&v) {
+                return Some(t);
+            }
+            match &self.b.value(v).op {
+                Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => v = *x,
+                Op::Opaque(xs) if xs.len() == 1 => v = xs[0],
+                _ => return None,
+            }
+        }
+        None
     }
 
     fn unit(&mut self, span: Span) -> ValueId {
@@ -498,6 +611,9 @@ impl Lowerer<'_> {
                 let ty = type_of(&t.ty);
                 if ty.scalar != Scalar::Unknown && self.ty(v).scalar == Scalar::Unknown {
                     self.b.set_ty(v, ty);
+                }
+                if let Some(t) = self.type_path(&t.ty) {
+                    self.nominal.entry(v).or_insert(t);
                 }
                 self.bind_pat(&t.pat, v);
             }
@@ -1198,7 +1314,25 @@ impl Lowerer<'_> {
             Callee::Path(p) => halfpixel_flow::api::call_type(p, &arg_tys),
             _ => Ty::UNKNOWN,
         };
-        self.push(Op::Call(callee, args), ty, span)
+        // `Image::new_fill(…)`, `T::default()`: a value of the type `T`.
+        let constructed = match (&callee, &*c.func) {
+            (Callee::Path(_), syn::Expr::Path(p)) if p.path.segments.len() >= 2 => {
+                let f = p.path.segments.last().map(|s| s.ident.to_string());
+                let constructor = f.is_some_and(|f| {
+                    f == "new" || f == "default" || f.starts_with("new_") || f.starts_with("from_")
+                });
+                let mut ty_path = p.path.clone();
+                ty_path.segments.pop();
+                ty_path.segments.pop_punct();
+                constructor.then(|| self.resolve_type(&ty_path))
+            }
+            _ => None,
+        };
+        let call = self.push(Op::Call(callee, args), ty, span);
+        if let Some(t) = constructed {
+            self.nominal.insert(call, t);
+        }
+        call
     }
 
     fn method(&mut self, m: &syn::ExprMethodCall) -> ValueId {
@@ -1229,7 +1363,34 @@ impl Lowerer<'_> {
                     Some(_) => None,
                 },
             );
-        let call = self.push(Op::Call(Callee::Method(name), args), ty, span);
+        let recv_type = self.expr_nominal(&m.receiver, recv);
+        // A getter of a container gives its element (`images.get_mut(&h)`
+        // of `Assets<Image>`), an unwrap the value itself.
+        let result_type = recv_type.as_ref().and_then(|t| match name.as_str() {
+            "get" | "get_mut" => t
+                .split_once('<')
+                .and_then(|(_, inner)| inner.strip_suffix('>'))
+                .map(str::to_string),
+            "unwrap" | "expect" => Some(t.clone()),
+            _ => None,
+        });
+        // A method of one library type (bevy's `Image::get_color_at`)
+        // only on a receiver of that type, never on a type of the file's.
+        let callee = recv_type
+            .as_deref()
+            .and_then(|t| {
+                let typed = halfpixel_flow::api::typed_method(t, &name)?;
+                let own = t.rsplit("::").next().unwrap_or(t);
+                let defined = self.scope.local_fn(&format!("{own}::{name}")).is_some();
+                (!defined).then_some(typed)
+            })
+            .unwrap_or(name);
+        // A library type's method is no function of the file.
+        let target = target.filter(|_| !callee.contains("::"));
+        let call = self.push(Op::Call(Callee::Method(callee), args), ty, span);
+        if let Some(t) = result_type {
+            self.nominal.insert(call, t);
+        }
         if let Some(target) = target {
             self.b.resolve_self_method(call, target);
         }
