@@ -293,7 +293,7 @@ fn fix_keeps_suppressions_in_a_file_that_does_not_parse() {
 #[test]
 fn a_wgsl_file_with_a_byte_order_mark_is_analysed() {
     let d = tempfile::tempdir().unwrap();
-    let text = "\u{feff}@compute @workgroup_size(8, 8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let dims = vec2<u32>(64u, 64u);\n    let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);\n}\n";
+    let text = "\u{feff}@group(0) @binding(0) var t: texture_2d<f32>;\n@compute @workgroup_size(8, 8)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {\n    let dims = textureDimensions(t);\n    let uv = vec2<f32>(gid.xy) / vec2<f32>(dims);\n}\n";
     fs::write(d.path().join("bom.wgsl"), text).unwrap();
     let o = halfpixel(
         d.path(),
@@ -303,7 +303,7 @@ fn a_wgsl_file_with_a_byte_order_mark_is_analysed() {
     let all = all_output(&o);
     assert!(all.contains("wgsl: 1 analysed, 0 skipped"), "{all}");
     assert!(
-        all.contains("bom.wgsl:4:14: warning[missing-half-offset]"),
+        all.contains("bom.wgsl:5:14: warning[missing-half-offset]"),
         "{all}"
     );
 }
