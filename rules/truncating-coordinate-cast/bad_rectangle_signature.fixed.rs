@@ -15,7 +15,7 @@ pub struct Glyphs {
 
 pub fn strike<P: Painter>(painter: &mut P, run: &Glyphs, offset: f32, em: f32, w: u32, argb: u32) {
     let top = run.baseline - offset * em;
-    painter.fill(run.left.floor() as i32, top.floor() as i32, w, 1, argb); //~ truncating-coordinate-cast
+    painter.fill(run.left.floor() as i32, top as i32, w, 1, argb); //~ truncating-coordinate-cast
 }
 
 pub struct Frame {
@@ -36,5 +36,5 @@ impl Frame {
 }
 
 pub fn drop_shadow(frame: &mut Frame, cx: f32, spread: f32, w: u32) {
-    frame.block(w, w, (cx - spread).floor() as i32, 0); //~ truncating-coordinate-cast
+    frame.block(w, w, (cx - spread) as i32, 0); //~ truncating-coordinate-cast
 }

@@ -214,6 +214,42 @@ pub fn is_offset_name(name: &str) -> bool {
     offsetish && !sizeish
 }
 
+/// `x, y`, `x0, y0`, `dst_x, dst_y`, `left, top`: a pair of parameters
+/// named like a point's coordinates (not an offset's, `dx, dy`).
+pub fn is_position_pair(a: &str, b: &str) -> bool {
+    if is_offset_name(a) || is_offset_name(b) {
+        return false;
+    }
+    let axes = |a: &str, b: &str, x: &str, y: &str| {
+        [
+            ("", ""),
+            ("_", ""),
+            ("", "0"),
+            ("", "1"),
+            ("_", "0"),
+            ("_", "1"),
+        ]
+        .iter()
+        .any(|(sep, n)| {
+            a.strip_suffix(&format!("{sep}{x}{n}"))
+                .zip(b.strip_suffix(&format!("{sep}{y}{n}")))
+                .is_some_and(|(p, q)| p == q && (p.is_empty() || !sep.is_empty()))
+        })
+    };
+    axes(a, b, "x", "y") || axes(a, b, "left", "top")
+}
+
+/// `w, h`, `width, height`, `dst_w, dst_h`: a pair of parameters named
+/// like a box's size.
+pub fn is_size_pair(a: &str, b: &str) -> bool {
+    [("w", "h"), ("width", "height")].iter().any(|(w, h)| {
+        a == *w && b == *h
+            || a.strip_suffix(&format!("_{w}"))
+                .zip(b.strip_suffix(&format!("_{h}")))
+                .is_some_and(|(p, q)| p == q)
+    })
+}
+
 /// `tile_x`, `cell_y`, `chunk_x`: named like the coordinate of a tile or
 /// cell, not of a pixel.
 pub fn is_tile_coordinate_name(name: &str) -> bool {

@@ -91,6 +91,14 @@ fn rectangle_position(params: &[Param], n: usize, callee: &str) -> Option<Eviden
         .flatten()
         .find(|&first| written(first, false) && written(first + 1, false))?;
     let name = |i: usize| &params[i].name;
+    // Types alone also fit an audio mix (`left: i32, right: i32, rate:
+    // u32, channels: u32`) or a range: the names must be a point's and a
+    // size's, a prior, so the fix is unsafe (`drawn_at`).
+    if !crate::names::is_position_pair(name(pair), name(pair + 1))
+        || !crate::names::is_size_pair(name(size), name(size + 1))
+    {
+        return None;
+    }
     Some(Evidence {
         span: params[n].span,
         message: format!(
@@ -548,6 +556,7 @@ impl Q<'_> {
                 message: format!("the position `{callee}` draws at"),
             });
         }
+        let by_signature = signature.is_some();
         labels.extend(signature);
         Some(Finding {
             rule: "truncating-coordinate-cast",
@@ -561,7 +570,7 @@ impl Q<'_> {
                 format!("`{callee}` draws left of or above the canvas at negative positions; an offset of -0.5 truncates to 0 like +0.5, so the image moves toward the origin from both sides, while `floor` moves it the same way everywhere"),
             ],
             fix: self.floor_fix_of(v, plan.clone(), float),
-            fix_is_safe: !named,
+            fix_is_safe: !named && !by_signature,
         })
     }
 
@@ -662,6 +671,12 @@ impl Q<'_> {
                 if matches!(self.op(u), Op::Call(Callee::Method(_), _))
                     && callee.params.first().is_none_or(|p| p.name != "self")
                 {
+                    return None;
+                }
+                // A method found by name alone (`row.fill(v)` beside the
+                // file's `Canvas::fill(x, y, w, h)`) must at least take as
+                // many arguments.
+                if args.len() != callee.params.len() {
                     return None;
                 }
                 rectangle_position(&callee.params, at, &callee.name).map(|e| (u, v, Some(e)))
