@@ -268,6 +268,13 @@ impl Q<'_> {
     /// a buffer element at a pixel index, or returned from `from_fn`'s
     /// closure as the pixel.
     fn reaches_pixel_use(&self, v: ValueId) -> bool {
+        self.used_downstream(v, |u, x| self.pixel_use(u, x))
+    }
+
+    /// A value computed from `v` (16 steps of users at most) is returned
+    /// from `from_fn`'s closure as the pixel, or is used as `x` by a `u`
+    /// for which `used(u, x)` holds.
+    fn used_downstream(&self, v: ValueId, used: impl Fn(ValueId, ValueId) -> bool) -> bool {
         let mut seen = std::collections::HashSet::new();
         let mut stack = vec![(v, 0usize)];
         while let Some((x, depth)) = stack.pop() {
@@ -278,7 +285,7 @@ impl Q<'_> {
                 return true;
             }
             for &u in &self.facts.users[x] {
-                if self.pixel_use(u, x) {
+                if used(u, x) {
                     return true;
                 }
                 stack.push((u, depth + 1));
@@ -352,33 +359,16 @@ impl Q<'_> {
     /// `from_fn`'s closure as the pixel: unlike a comparison or a
     /// distance, evidence that the space is an image's.
     fn reaches_pixel_api(&self, v: ValueId) -> bool {
-        let mut seen = std::collections::HashSet::new();
-        let mut stack = vec![(v, 0usize)];
-        while let Some((x, depth)) = stack.pop() {
-            if depth > 16 || !seen.insert(x) {
-                continue;
+        self.used_downstream(v, |u, x| match self.op(u) {
+            Op::Call(..) => matches!(
+                self.effect(u),
+                Some(Effect::Load | Effect::Store | Effect::Sample)
+            ),
+            Op::Opaque(parts) => {
+                parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
             }
-            if self.returned_from_from_fn(x) {
-                return true;
-            }
-            for &u in &self.facts.users[x] {
-                let pixel_api = match self.op(u) {
-                    Op::Call(..) => matches!(
-                        self.effect(u),
-                        Some(Effect::Load | Effect::Store | Effect::Sample)
-                    ),
-                    Op::Opaque(parts) => {
-                        parts.len() == 2 && parts[1] == x && self.per_pixel_place(parts[0])
-                    }
-                    _ => false,
-                };
-                if pixel_api {
-                    return true;
-                }
-                stack.push((u, depth + 1));
-            }
-        }
-        false
+            _ => false,
+        })
     }
 
     /// The function stores into a buffer element at a subscript computed
