@@ -11,8 +11,8 @@ pub fn uvs(width: u32, height: u32) -> Vec<(f32, f32)> {
         for x in 0..width {
             let cx = x as f32 + 0.5;
             let cy = y as f32 + 0.5;
-            let u = cx / width as f32; //~ double-half-offset
-            let v = cy / height as f32; //~ double-half-offset
+            let u = (cx + 0.5) / width as f32; //~ double-half-offset
+            let v = (cy + 0.5) / height as f32; //~ double-half-offset
             out.push((u, v));
         }
     }
@@ -48,7 +48,7 @@ pub fn shadowed(width: u32, height: u32) -> Vec<(f32, f32)> {
             let c = x as f32 + 0.5;
             let left = c - 0.5;
             let c = y as f32 + 0.5;
-            out.push((left, c / height as f32)); //~ double-half-offset
+            out.push((left, (c + 0.5) / height as f32)); //~ double-half-offset
         }
     }
     out

@@ -4,7 +4,7 @@ pub fn clipped_uvs(width: u32) -> Vec<f32> {
     (0..width)
         .map(|x| {
             let cx = x as f32 + 0.5;
-            (cx / width as f32).min(1.0) //~ double-half-offset
+            ((cx + 0.5) / width as f32).min(1.0) //~ double-half-offset
         })
         .collect()
 }
@@ -13,7 +13,7 @@ pub fn tested(width: u32, t: f32) -> Vec<bool> {
     (0..width)
         .map(|x| {
             let cx = x as f32 + 0.5;
-            let u = cx / width as f32; //~ double-half-offset
+            let u = (cx + 0.5) / width as f32; //~ double-half-offset
             u < t
         })
         .collect()

@@ -16,7 +16,7 @@ fn gather_red(corner: vec2<f32>) -> vec4<f32> {
 @compute @workgroup_size(8, 8)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let center = vec2<f32>(gid.xy) + 0.5;
-    let s = sample_at(center); //~ double-half-offset
+    let s = sample_at(center + 0.5); //~ double-half-offset
     let quad = gather_red(center);
     textureStore(output, vec2<i32>(gid.xy), s + quad);
 }

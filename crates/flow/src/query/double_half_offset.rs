@@ -58,7 +58,15 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                     continue;
                 }
                 let mut finding = q.double_half_finding(v, base, half, evidence, on_base);
-                if paths.conditional {
+                if !on_base && q.centered_here(base) {
+                    // Both halves written in one function: the second may
+                    // be meant as the pixel's far edge (`c + 0.5` of the
+                    // box `[c - 0.5, c + 0.5]`), which no code here says.
+                    finding.fix_is_safe = false;
+                    finding.notes.push(
+                        "both offsets are added in this function; if the second is meant as the pixel's right or bottom edge, keep it".to_string(),
+                    );
+                } else if paths.conditional {
                     // Some paths from the center skip the half: dropping it
                     // changes only the others, which the code may mean.
                     finding.fix_is_safe = false;
@@ -605,6 +613,23 @@ impl Q<'_> {
                 _ => None,
             })
             .collect()
+    }
+
+    /// The base's own half is added in this function: `base` is (a read
+    /// of) a sum with `0.5`, whole pixels from it, or a vector of such.
+    fn centered_here(&self, base: ValueId) -> bool {
+        let v = strip_use(self.f, base);
+        match self.op(v) {
+            Op::Binary(BinOp::Add, a, b) => {
+                self.is_half(*a)
+                    || self.is_half(*b)
+                    || self.centered_here(*a)
+                    || self.centered_here(*b)
+            }
+            Op::Binary(BinOp::Sub, a, _) => self.centered_here(*a),
+            Op::Cast(x) => self.centered_here(*x),
+            _ => false,
+        }
     }
 
     fn double_half_finding(
