@@ -863,6 +863,7 @@ impl Q<'_> {
             | Op::Cast(_)
             | Op::Construct(_)
             | Op::Field(..) => self.mixed(u, m, facts, depth, seen),
+            Op::Index(_, i) if *i == v => self.indexes_a_table(u, 0) || self.offset_by_a_read(v),
             Op::Call(Callee::Local(callee), args) => {
                 let q = Q {
                     f: &m.functions[*callee],
@@ -888,6 +889,27 @@ impl Q<'_> {
             },
             _ => false,
         })
+    }
+
+    /// The value read at `read` (`perm[xi]`) is, after sums, wraps and
+    /// casts, a subscript again (`perm[perm[xi] + yi]`): a permutation
+    /// table, Perlin's hash.
+    fn indexes_a_table(&self, read: ValueId, depth: usize) -> bool {
+        depth <= 4
+            && self.facts.users[read].iter().any(|&u| match self.op(u) {
+                Op::Index(_, i) => *i == read,
+                Op::Binary(BinOp::Add | BinOp::Sub | BinOp::BitAnd | BinOp::Rem, ..)
+                | Op::Use(_)
+                | Op::Cast(_) => self.indexes_a_table(u, depth + 1),
+                _ => false,
+            })
+    }
+
+    /// The subscript `v` is a sum with a table read (the `yi` of
+    /// `perm[perm[xi] + yi]`).
+    fn offset_by_a_read(&self, v: ValueId) -> bool {
+        let read = |x: ValueId| matches!(self.op(strip_use(self.f, x)), Op::Index(..));
+        matches!(self.op(strip_use(self.f, v)), Op::Binary(BinOp::Add, a, b) if read(*a) || read(*b))
     }
 
     /// A multiplier of a multiplicative hash: a large odd integer
