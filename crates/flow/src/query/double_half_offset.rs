@@ -58,7 +58,7 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                     continue;
                 }
                 let mut finding = q.double_half_finding(v, base, half, evidence, on_base);
-                if !on_base && q.centered_here(base) {
+                if !on_base && q.centered_here(base, 0) {
                     // Both halves written in one function: the second may
                     // be meant as the pixel's far edge (`c + 0.5` of the
                     // box `[c - 0.5, c + 0.5]`), which no code here says.
@@ -617,17 +617,19 @@ impl Q<'_> {
 
     /// The base's own half is added in this function: `base` is (a read
     /// of) a sum with `0.5`, whole pixels from it, or a vector of such.
-    fn centered_here(&self, base: ValueId) -> bool {
+    fn centered_here(&self, base: ValueId, depth: usize) -> bool {
+        if depth > 8 {
+            return false;
+        }
         let v = strip_use(self.f, base);
         match self.op(v) {
             Op::Binary(BinOp::Add, a, b) => {
                 self.is_half(*a)
                     || self.is_half(*b)
-                    || self.centered_here(*a)
-                    || self.centered_here(*b)
+                    || self.centered_here(*a, depth + 1)
+                    || self.centered_here(*b, depth + 1)
             }
-            Op::Binary(BinOp::Sub, a, _) => self.centered_here(*a),
-            Op::Cast(x) => self.centered_here(*x),
+            Op::Binary(BinOp::Sub, a, _) | Op::Cast(a) => self.centered_here(*a, depth + 1),
             _ => false,
         }
     }
