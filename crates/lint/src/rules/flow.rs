@@ -427,18 +427,25 @@ fn divide_in_float(text: &str, conversion: Span, quotient: Span) -> Option<Edit>
 /// A path, field, call or literal: text that binds tighter than any
 /// operator around it.
 fn is_atom(text: &str) -> bool {
+    !text.is_empty() && bracket_depth_of_atom(text).is_some()
+}
+
+/// The bracket depth at the end of `text` when every character outside
+/// brackets is part of a name, path or field (`_`, `.`, `:`); `None` at
+/// the first one that is not.
+fn bracket_depth_of_atom(text: &str) -> Option<i32> {
     let mut depth = 0i32;
     for c in text.chars() {
         match c {
             '(' | '[' | '<' => depth += 1,
             ')' | ']' | '>' => depth -= 1,
             c if depth == 0 && !(c.is_alphanumeric() || matches!(c, '_' | '.' | ':')) => {
-                return false
+                return None
             }
             _ => {}
         }
     }
-    !text.is_empty()
+    Some(depth)
 }
 
 /// `{text:S:E}` → the source text of the byte range `S..E`;
@@ -530,18 +537,7 @@ fn drop_term(
 /// A name, a path, a field or a call (`rand::random::<f32>()`,
 /// `hash2(p ^ k)`): nothing outside its brackets binds looser than it.
 fn is_operand_alone(text: &str) -> bool {
-    let mut depth = 0i32;
-    for c in text.chars() {
-        match c {
-            '(' | '[' | '<' => depth += 1,
-            ')' | ']' | '>' => depth -= 1,
-            c if depth == 0 && !(c.is_alphanumeric() || matches!(c, '_' | '.' | ':')) => {
-                return false
-            }
-            _ => {}
-        }
-    }
-    depth == 0 && !text.is_empty()
+    !text.is_empty() && bracket_depth_of_atom(text) == Some(0)
 }
 
 /// `text`, parenthesized unless it is a name, a field or a call.
