@@ -621,16 +621,9 @@ impl Incremental {
                 let s = flow[f].span;
                 Span::new(s.start, s.end) == spans[r] && flow[f].name == layout.names[r]
             });
-        let mut model: Vec<&str> = lowered
-            .model
-            .functions
-            .iter()
-            .map(|f| f.name.as_str())
-            .collect();
         let mut names: Vec<&str> = group.iter().map(|&r| layout.names[r].as_str()).collect();
-        model.sort_unstable();
         names.sort_unstable();
-        if !same || model != names {
+        if !same || model_names(&lowered) != names {
             return None;
         }
         let texts: Vec<Rc<str>> = kept
@@ -819,6 +812,19 @@ fn diagnose_shader_group(
     crate::diagnose(source, filter, &lowered.embedded, &sub)
 }
 
+/// The names of the model's functions, sorted: what the IR's functions
+/// must pair up with.
+fn model_names(lowered: &frontend::Lowered) -> Vec<&str> {
+    let mut names: Vec<&str> = lowered
+        .model
+        .functions
+        .iter()
+        .map(|f| f.name.as_str())
+        .collect();
+    names.sort_unstable();
+    names
+}
+
 /// The skeleton of a shader linted fully from one configuration, and its
 /// functions (indexes into `lowered.flow`) in text order; `None` when it
 /// must be analysed whole: several configurations, problems, partial or
@@ -854,16 +860,9 @@ fn shader_skeleton(
     }
     gaps.push(text.get(at..)?.to_string());
     let mut names: Vec<&str> = flow.iter().map(|f| f.name.as_str()).collect();
-    let mut model: Vec<&str> = lowered
-        .model
-        .functions
-        .iter()
-        .map(|f| f.name.as_str())
-        .collect();
     names.sort_unstable();
-    model.sort_unstable();
     let unique = names.windows(2).all(|w| w[0] != w[1]);
-    if !unique || names != model {
+    if !unique || names != model_names(lowered) {
         return None;
     }
     let skeleton = Skeleton {
