@@ -1,29 +1,19 @@
 use halfpixel::frontend::wgsl;
-use halfpixel::model::{BinOp, Builtin, ExprKind, Function, Origin, Stage};
 use halfpixel::source::{Language, SourceFile};
+use halfpixel_flow::dump;
+use halfpixel_flow::ir::{BinOp, Builtin, Callee, Function, Op, Scalar, Stage, Value};
 use std::collections::BTreeMap;
 
+/// `f` in the IR, each value followed by its text.
 fn dump(f: &Function, text: &str) -> String {
     let mut s = format!("fn {} {:?}\n", f.name, f.stage);
-    for (i, b) in f.bindings.iter().enumerate() {
-        s += &format!(
-            "  b{i} {} {:?} {:?} mut={} `{}`\n",
-            b.name,
-            b.origin,
-            b.ty,
-            b.mutated,
-            &text[b.span.start..b.span.end]
-        );
+    for p in &f.params {
+        let t = &text[p.span.start..p.span.end];
+        s += &format!("  param {} {:?} {:?} `{t}`\n", p.name, p.builtin, p.ty);
     }
-    for (i, e) in f.exprs.iter().enumerate() {
-        s += &format!(
-            "  e{i} {:?} {:?}/{} p={:?} `{}`\n",
-            e.kind,
-            e.ty.scalar,
-            e.ty.width,
-            e.parent,
-            &text[e.span.start..e.span.end]
-        );
+    for (i, v) in f.values.iter().enumerate() {
+        let t = &text[v.span.start..v.span.end];
+        s += &format!("  v{i} = {} {:?} `{t}`\n", dump::op(&v.op), v.name);
     }
     s
 }
@@ -33,18 +23,27 @@ fn lower(text: &str) -> halfpixel::frontend::Lowered {
 }
 
 fn find<'a>(l: &'a halfpixel::frontend::Lowered, name: &str) -> &'a Function {
-    l.model
+    l.flow
         .functions
         .iter()
         .find(|f| f.name == name)
         .expect("function")
 }
 
+/// The text of each value of `f`.
 fn texts<'a>(f: &Function, text: &'a str) -> Vec<&'a str> {
-    f.exprs
+    f.values
         .iter()
-        .map(|e| &text[e.span.start..e.span.end])
+        .map(|v| &text[v.span.start..v.span.end])
         .collect()
+}
+
+/// The value of `f` whose text is `what`.
+fn value<'a>(f: &'a Function, text: &str, what: &str) -> &'a Value {
+    f.values
+        .iter()
+        .find(|v| &text[v.span.start..v.span.end] == what)
+        .unwrap_or_else(|| panic!("no value `{what}`:\n{}", dump(f, text)))
 }
 
 const COMPUTE: &str = r#"
@@ -64,11 +63,8 @@ fn compute_shader_builtins_and_spans() {
     assert!(l.analysed, "{:?}", l.problems);
     let f = find(&l, "main");
     assert_eq!(f.stage, Some(Stage::Compute));
-    let gid = f.bindings.iter().position(|b| b.name == "gid").unwrap();
-    assert_eq!(
-        f.bindings[gid].origin,
-        Origin::Builtin(Builtin::InvocationId)
-    );
+    let gid = f.params.iter().find(|p| p.name == "gid").unwrap();
+    assert_eq!(gid.builtin, Some(Builtin::InvocationId));
     let t = texts(f, COMPUTE);
     assert!(
         t.contains(&"vec2<f32>(gid.xy) / vec2<f32>(dims)"),
@@ -77,35 +73,28 @@ fn compute_shader_builtins_and_spans() {
     );
     assert!(t.contains(&"textureDimensions(img)"));
     let div = f
-        .exprs
+        .values
         .iter()
-        .find(|e| matches!(e.kind, ExprKind::Binary(BinOp::Div, ..)))
+        .find(|v| matches!(v.op, Op::Binary(BinOp::Div, ..)))
         .unwrap();
-    let ExprKind::Binary(_, a, b) = div.kind else {
+    let Op::Binary(_, a, b) = div.op else {
         unreachable!()
     };
-    assert!(matches!(f.expr(a).kind, ExprKind::Cast(_)));
-    assert!(f.expr(a).ty.is_float());
-    let ExprKind::Cast(inner) = f.expr(b).kind else {
-        panic!()
-    };
-    let ExprKind::Var(dims) = f.expr(inner).kind else {
-        panic!()
-    };
+    assert!(matches!(f.op(a), Op::Cast(_)));
+    assert!(f.value(a).ty.is_float());
+    let Op::Cast(dims) = *f.op(b) else { panic!() };
+    // `dims` is the value of its `let`, spanned by its initializer
+    let dims = f.value(dims);
+    assert_eq!(dims.name.as_deref(), Some("dims"));
     assert_eq!(
-        &COMPUTE[f.expr(inner).span.start..f.expr(inner).span.end],
-        "dims"
+        &COMPUTE[dims.span.start..dims.span.end],
+        "textureDimensions(img)"
     );
-    let Origin::Let { init: Some(init) } = f.bindings[dims].origin else {
-        panic!()
-    };
-    assert!(matches!(&f.expr(init).kind, ExprKind::Call(n, _) if n == "textureDimensions"));
-    assert!(f.expr(init).ty.is_unsigned_int());
-    // every span lies inside the text and children inside parents
-    for e in &f.exprs {
-        if let Some(p) = e.parent {
-            assert!(f.expr(p).span.contains(e.span), "{e:?}");
-        }
+    assert!(matches!(&dims.op, Op::Call(Callee::Path(n), _) if n == "textureDimensions"));
+    assert!(dims.ty.is_unsigned());
+    // every span lies inside the function
+    for v in &f.values {
+        assert!(f.span.contains(v.span), "{v:?}\n{}", dump(f, COMPUTE));
     }
 }
 
@@ -131,24 +120,25 @@ fn fragment_position_param_and_struct_member() {
     assert!(l.analysed, "{:?}", l.problems);
     let f = find(&l, "fs");
     assert_eq!(f.stage, Some(Stage::Fragment));
-    let member = f
-        .exprs
+    // a struct parameter is one parameter per member: `in.clip_position`
+    // is the fragment position, `in.uv` an ordinary parameter
+    let position = f
+        .params
         .iter()
-        .find(|e| matches!(e.kind, ExprKind::Var(b) if f.bindings[b].origin == Origin::Builtin(Builtin::FragPosition)))
+        .position(|p| p.builtin == Some(Builtin::FragPosition))
         .expect("in.clip_position is a FragPosition builtin");
-    assert_eq!(
-        &FRAGMENT[member.span.start..member.span.end],
-        "in.clip_position"
-    );
+    assert_eq!(f.params[position].name, "in.clip_position");
+    let uv = f.params.iter().find(|p| p.name == "in.uv").unwrap();
+    assert_eq!(uv.builtin, None);
+    let xy = value(f, FRAGMENT, "in.clip_position.xy");
+    let Op::Field(member, _) = xy.op else {
+        panic!("{}", dump(f, FRAGMENT))
+    };
+    assert_eq!(f.op(member), &Op::Param(position));
     assert!(texts(f, FRAGMENT).contains(&"in.clip_position.xy + 0.5"));
-    // in.uv is an ordinary field
-    assert!(f
-        .exprs
-        .iter()
-        .any(|e| matches!(&e.kind, ExprKind::Field(_, n) if n == "uv")));
     let f2 = find(&l, "fs2");
-    let pos = f2.bindings.iter().find(|b| b.name == "pos").unwrap();
-    assert_eq!(pos.origin, Origin::Builtin(Builtin::FragPosition));
+    let pos = f2.params.iter().find(|p| p.name == "pos").unwrap();
+    assert_eq!(pos.builtin, Some(Builtin::FragPosition));
     assert!(texts(f2, FRAGMENT).contains(&"round(pos.xy)"));
 }
 
@@ -163,7 +153,7 @@ fn naga_oil_file_keeps_spans() {
     let src = SourceFile::new("shader.wgsl", Language::Wgsl, text);
     let l = wgsl::lower_with_library(&src, &lib);
     assert!(l.analysed, "{:?}", l.problems);
-    assert_eq!(l.model.functions.len(), 1);
+    assert_eq!(l.flow.functions.len(), 1);
     let f = find(&l, "fs");
     let t = texts(f, text);
     assert!(
@@ -228,7 +218,7 @@ fn corpus_statistics() {
         let l = wgsl::lower_with_library(&src, &lib);
         if l.analysed {
             ok += 1;
-            fns += l.model.functions.len();
+            fns += l.flow.functions.len();
         } else {
             skipped += 1;
             let msg = l
@@ -325,31 +315,54 @@ fn names_from_include_files_next_to_the_shader() {
 }
 
 #[test]
-fn for_loop_variable_is_a_range_index() {
+fn for_loop_variable_is_a_header_phi() {
     let text = "@group(0) @binding(0) var<storage, read_write> out: array<f32>;\nfn f(n: u32) {\n    for (var i = 0u; i < n; i++) {\n        out[i] = f32(i) / f32(n);\n    }\n    for (var j = 0u; j < n; j++) {\n        j += 1u;\n    }\n}\n";
     let l = lower(text);
     assert!(l.analysed, "{:?}", l.problems);
+    // `i` is a header phi of its initializer and `i++`, branching on
+    // `i < n`; `j` mutated in the body too
+    assert_eq!(
+        dump::module(&l.flow),
+        "fn f(n: u32) {
+bb0:
+  v0 = param 0 `n`: u32
+  v1 = const 0 `i`: u32
+  v2 = const 0 `j`: u32
+  jump bb1
+bb1: ; preds bb0, bb3
+  v3 = phi [bb0: v1] [bb3: v12] `i`: u32
+  v4 = v3 < v0: bool
+  branch v4 bb3 bb2
+bb2: ; preds bb1
+  jump bb4
+bb3: ; preds bb1
+  v5 = cast v3: f32
+  v6 = cast v0: f32
+  v7 = v5 / v6: f32
+  v8 = global out: ?
+  v9 = v8[v3]: f32
+  v10 = opaque(v9, v7): ?
+  v11 = const 1: u32
+  v12 = v3 + v11 `i`: u32
+  jump bb1
+bb4: ; preds bb2, bb6
+  v13 = phi [bb2: v2] [bb6: v18] `j`: u32
+  v14 = v13 < v0: bool
+  branch v14 bb6 bb5
+bb5: ; preds bb4
+  return
+bb6: ; preds bb4
+  v15 = const 1: u32
+  v16 = v13 + v15 `j`: u32
+  v17 = const 1: u32
+  v18 = v16 + v17 `j`: u32
+  jump bb4
+}
+"
+    );
     let f = find(&l, "f");
-    let i = f.bindings.iter().find(|b| b.name == "i").unwrap();
-    let Origin::RangeIndex { range } = i.origin else {
-        panic!("{}", dump(f, text));
-    };
-    assert!(!i.mutated);
-    let r = &f.exprs[range];
-    assert_eq!(&text[r.span.start..r.span.end], "i < n");
-    let ExprKind::Range {
-        start: Some(s),
-        end: Some(e),
-        inclusive: false,
-    } = r.kind
-    else {
-        panic!("{:?}", r.kind);
-    };
-    assert_eq!(&text[f.exprs[s].span.start..f.exprs[s].span.end], "0u");
-    assert_eq!(&text[f.exprs[e].span.start..f.exprs[e].span.end], "n");
-    // mutated in the body: left a mutated `var`
-    let j = f.bindings.iter().find(|b| b.name == "j").unwrap();
-    assert!(matches!(j.origin, Origin::Let { .. }) && j.mutated, "{j:?}");
+    let t = texts(f, text);
+    assert_eq!((t[1], t[4], t[7]), ("0u", "i < n", "f32(i) / f32(n)"));
 }
 
 fn lint_wgsl(text: &str) -> halfpixel::FileReport {
@@ -488,12 +501,8 @@ fn a_statement_naga_rejects_is_left_out_and_the_rest_keeps_its_types() {
     };
     assert!(why.contains("statements left out: 5:5 ("), "{why}");
     let f = find(&l, "main");
-    let sum = f
-        .exprs
-        .iter()
-        .find(|e| &text[e.span.start..e.span.end] == "x + 1.0")
-        .expect("the statement after the left-out one");
-    assert_eq!(sum.ty.scalar, halfpixel::model::Scalar::Float);
+    // the statement after the left-out one
+    assert_eq!(value(f, text, "x + 1.0").ty.scalar, Scalar::Float);
     assert!(!texts(f, text).iter().any(|t| t.contains("atomicAdd")));
 }
 
@@ -508,15 +517,9 @@ fn atomics_read_without_atomic_load_are_read_as_values() {
     assert!(why.contains("atomics read as plain values"), "{why}");
     assert!(why.contains("statements left out: 5:5"), "{why}");
     let f = find(&l, "main");
-    let read = f
-        .exprs
-        .iter()
-        .find(|e| &text[e.span.start..e.span.end] == "h[i]")
-        .expect("the direct read");
-    assert_eq!(
-        read.ty.scalar,
-        halfpixel::model::Scalar::Int { signed: false }
-    );
+    // the direct read
+    let read = value(f, text, "h[i]");
+    assert_eq!(read.ty.scalar, Scalar::Int { signed: false });
 }
 
 #[test]
@@ -539,12 +542,8 @@ fn a_shader_the_validator_rejects_is_typed_by_naga_and_says_why() {
         "{why}"
     );
     let f = find(&l, "main");
-    let div = f
-        .exprs
-        .iter()
-        .find(|e| &text[e.span.start..e.span.end] == "f32(gid.x) / 64.0")
-        .expect("the division");
-    assert_eq!(div.ty.scalar, halfpixel::model::Scalar::Float);
+    let div = value(f, text, "f32(gid.x) / 64.0");
+    assert_eq!(div.ty.scalar, Scalar::Float);
 }
 
 #[test]

@@ -494,20 +494,8 @@ fn corpus_lowers_to_well_formed_ir() {
         }
         let text = std::fs::read_to_string(entry.path()).unwrap();
         let source = SourceFile::new(entry.path(), Language::Wgsl, text.as_str());
-        let (lowered, m) = lower_ir(&source, &library);
+        let (_, m) = lower_ir(&source, &library);
         files += 1;
-        if lowered.analysed {
-            // Every function the model has (the IR also keeps empty ones).
-            let names: Vec<&str> = m.functions.iter().map(|f| f.name.as_str()).collect();
-            for f in &lowered.model.functions {
-                assert!(
-                    names.contains(&f.name.as_str()),
-                    "{}: {}",
-                    entry.path().display(),
-                    f.name
-                );
-            }
-        }
         for f in &m.functions {
             functions += 1;
             let at = format!("{} fn {}", entry.path().display(), f.name);

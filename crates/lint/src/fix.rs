@@ -1,6 +1,6 @@
 //! Applying fixes: sorted, non-overlapping edits, repeated to a fixpoint.
 //!
-//! The fixer sits at the end of the pipeline (source → front end → model →
+//! The fixer sits at the end of the pipeline (source → front end → IR →
 //! rules → diagnostics → fixer) and, apart from [`write_atomic`],
 //! [`write_if_changed`] and [`write_fixed`], does no IO. The drivers use it
 //! like this:

@@ -621,9 +621,7 @@ impl Incremental {
                 let s = flow[f].span;
                 Span::new(s.start, s.end) == spans[r] && flow[f].name == layout.names[r]
             });
-        let mut names: Vec<&str> = group.iter().map(|&r| layout.names[r].as_str()).collect();
-        names.sort_unstable();
-        if !same || model_names(&lowered) != names {
+        if !same {
             return None;
         }
         let texts: Vec<Rc<str>> = kept
@@ -812,24 +810,11 @@ fn diagnose_shader_group(
     crate::diagnose(source, filter, &lowered.embedded, &sub)
 }
 
-/// The names of the model's functions, sorted: what the IR's functions
-/// must pair up with.
-fn model_names(lowered: &frontend::Lowered) -> Vec<&str> {
-    let mut names: Vec<&str> = lowered
-        .model
-        .functions
-        .iter()
-        .map(|f| f.name.as_str())
-        .collect();
-    names.sort_unstable();
-    names
-}
-
 /// The skeleton of a shader linted fully from one configuration, and its
 /// functions (indexes into `lowered.flow`) in text order; `None` when it
 /// must be analysed whole: several configurations, problems, partial or
 /// unvalidated analysis, functions without their own span of the text or
-/// whose model and IR functions do not pair up one to one by name.
+/// two functions of one name.
 fn shader_skeleton(
     source: &SourceFile,
     filter: &RuleFilter,
@@ -862,7 +847,7 @@ fn shader_skeleton(
     let mut names: Vec<&str> = flow.iter().map(|f| f.name.as_str()).collect();
     names.sort_unstable();
     let unique = names.windows(2).all(|w| w[0] != w[1]);
-    if !unique || names != model_names(lowered) {
+    if !unique {
         return None;
     }
     let skeleton = Skeleton {

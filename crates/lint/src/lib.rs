@@ -2,8 +2,9 @@
 //! without a command line, Cargo or an editor protocol (those are the
 //! `halfpixel` package's), so an editor integration can use it.
 //!
-//! Data flows one way: source → front end → model → rules → diagnostics →
-//! emitter or fixer. [`lint`] is the whole pipeline for one source text and
+//! Data flows one way: source → front end → dataflow IR (`halfpixel_flow`)
+//! → analysis → rules (queries over its facts) → diagnostics → emitter or
+//! fixer. [`lint`] is the whole pipeline for one source text and
 //! does no IO.
 
 pub mod baseline;
@@ -15,7 +16,6 @@ pub mod fix;
 pub mod frontend;
 pub mod incremental;
 pub mod manifest;
-pub mod model;
 pub mod rules;
 pub mod source;
 pub mod suppress;

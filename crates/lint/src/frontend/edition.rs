@@ -8,7 +8,7 @@
 //!   `a_ait`, `d_n`, `t_y`);
 //! - 2015 and 2018: bare trait objects with the `Fn` sugar (`Box<Fn(u32) +
 //!   Send>`, `&FnMut() -> bool`) become `Fn<u32>`, with the return type
-//!   blanked (a type's details never reach the model);
+//!   blanked (the IR reads no type from a trait object);
 //! - 2015: anonymous parameters of trait methods (`fn f(u32, &str);`) are
 //!   blanked inside their parentheses.
 //!

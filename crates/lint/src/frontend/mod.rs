@@ -1,4 +1,5 @@
-//! Front ends: source text → [`Model`]. A front end never fails: what it
+//! Front ends: source text → [`Lowered`], whose `flow` is the file in the
+//! dataflow IR ([`halfpixel_flow::ir`]). A front end never fails: what it
 //! cannot read becomes a [`Problem`], and the rest is still lowered.
 
 pub mod edition;
@@ -6,13 +7,11 @@ pub mod rust;
 pub mod rust_ir;
 pub mod wgsl;
 
-use crate::model::Model;
 use crate::source::Span;
 use crate::Problem;
 
 #[derive(Default)]
 pub struct Lowered {
-    pub model: Model,
     pub problems: Vec<Problem>,
     /// False when nothing of the file could be read.
     pub analysed: bool,
@@ -32,7 +31,8 @@ pub struct Lowered {
     /// passed to `ShaderSource::Wgsl`): code there is WGSL, and its fixes
     /// are spelled as WGSL.
     pub embedded: Vec<Span>,
-    /// The same functions in the dataflow IR (see `halfpixel_flow`).
+    /// The file's functions in the dataflow IR (see `halfpixel_flow`):
+    /// what the rules' queries read.
     pub flow: halfpixel_flow::ir::Module,
     /// A shader lowered from one configuration: what naga parsed besides
     /// the user's text (the `enable` prefix, the imported items and stubs

@@ -1,5 +1,5 @@
 //! WGSL front end: naga's WGSL parser and validator, lowered into the
-//! language-neutral [`Model`].
+//! dataflow IR ([`halfpixel_flow::ir`]).
 //!
 //! Pipeline for one file:
 //!
@@ -15,9 +15,8 @@
 //! 3. naga parses and validates the composed text (all capabilities); types
 //!    come from the validator's `ModuleInfo`, or from naga's typifier when
 //!    validation fails (the file is still analysed).
-//! 4. [`lower`](lower::lower_module): each function and entry point of the
-//!    user's part becomes a model `Function`, and, from the same parse, an
-//!    IR function in `Lowered::flow` ([`ir::lower_module`]).
+//! 4. [`ir::lower_module`]: each function and entry point of the user's
+//!    part becomes an IR function in `Lowered::flow`.
 //!
 //! Configurations, in turn, until one parses: no shader defs; every def;
 //! then a def set searched for (an `#ifdef D` region of the file or of a
@@ -41,7 +40,6 @@
 
 pub mod ir;
 mod library;
-mod lower;
 pub mod preprocess;
 mod statements;
 
@@ -52,7 +50,6 @@ pub use library::ShaderLibrary;
 use halfpixel_flow::ir as flow;
 
 use super::Lowered;
-use crate::model::Model;
 use crate::source::{Language, SourceFile, Span};
 use crate::Problem;
 use preprocess::Defs;
@@ -70,20 +67,12 @@ pub fn lower_with_library(source: &SourceFile, library: &ShaderLibrary) -> Lower
 /// Lowers WGSL embedded in another file — for the Rust front end: the body
 /// of a raw string literal `r#"…"#` holding a shader. `text` is the literal's
 /// content (between the quotes), `offset_in_file` the byte offset of its
-/// first byte in the `.rs` file. Every span of the result (expressions,
-/// bindings, problems) is shifted into the `.rs` file. Raw strings map 1:1
+/// first byte in the `.rs` file. Every span of the result (functions,
+/// parameters, values, problems, statements) is shifted into the `.rs` file. Raw strings map 1:1
 /// to bytes; a non-raw literal is only correct when it has no escapes (pass
 /// it only then). `#import`s resolve against `library`.
 pub fn lower_embedded(text: &str, offset_in_file: usize, library: &ShaderLibrary) -> Lowered {
     let mut l = lower_text(std::path::Path::new("<embedded>"), text, library);
-    for f in &mut l.model.functions {
-        for e in &mut f.exprs {
-            e.span = e.span.shifted(offset_in_file);
-        }
-        for b in &mut f.bindings {
-            b.span = b.span.shifted(offset_in_file);
-        }
-    }
     for f in &mut l.flow.functions {
         let shift = |s: &mut halfpixel_flow::ir::Span| {
             *s = halfpixel_flow::ir::Span::new(s.start + offset_in_file, s.end + offset_in_file)
@@ -293,7 +282,7 @@ fn leave_out_rejected(
 fn read_atomics_as_values(text: &mut String) -> bool {
     let mut edits: Vec<(usize, String)> = Vec::new();
     let b = text.as_bytes();
-    let boundary = |i: usize| i == 0 || !lower::is_ident_byte(b[i - 1]);
+    let boundary = |i: usize| i == 0 || !ir::is_ident_byte(b[i - 1]);
     for (i, _) in text.match_indices("atomic<") {
         let Some(close) = text[i..].find('>').map(|j| i + j) else {
             continue;
@@ -685,7 +674,6 @@ fn first_configuration(
     let mut first_error: Option<Problem> = None;
     let not_analysed = |p: Option<Problem>| {
         Box::new(Lowered {
-            model: Model::default(),
             problems: p.into_iter().collect(),
             analysed: false,
             ..Default::default()
@@ -806,8 +794,8 @@ const MAX_CONFIGURATIONS: usize = 24;
 /// `#ifdef`/`#if` branch has been linted once (or no configuration that
 /// keeps it compiles): for the first line no configuration so far kept, the
 /// defs its enclosing branches need (with the def search when naga misses
-/// a name). Functions that bring nothing new (every expression's span
-/// already lowered) are dropped; findings on shared lines are the same
+/// a name). Functions that bring nothing new (every value's span already
+/// lowered, no call of a function that does) are dropped ([`merge_flow`]); findings on shared lines are the same
 /// findings, de-duplicated by [`crate::lint_with`].
 fn cover_branches(
     lowered: &mut Lowered,
@@ -864,38 +852,14 @@ fn cover_branches(
             lowered.lines.configurations += 1;
             lowered.context = None;
             lowered.invalid_shaders += more.invalid_shaders;
-            merge_functions(&mut lowered.model, more.model);
             merge_flow(&mut lowered.flow, more.flow);
         }
     }
     lowered.lines.covered = covered.iter().filter(|c| **c).count();
 }
 
-/// Adds the functions of another configuration that lower something the
-/// model does not have yet.
-fn merge_functions(model: &mut Model, more: Model) {
-    let mut seen: std::collections::HashMap<&str, Vec<std::collections::HashSet<Span>>> =
-        std::collections::HashMap::new();
-    for f in &model.functions {
-        seen.entry(f.name.as_str())
-            .or_default()
-            .push(f.exprs.iter().map(|e| e.span).collect());
-    }
-    let new: Vec<_> = more
-        .functions
-        .into_iter()
-        .filter(|f| {
-            !seen.get(f.name.as_str()).is_some_and(|sets| {
-                sets.iter()
-                    .any(|s| f.exprs.iter().all(|e| s.contains(&e.span)))
-            })
-        })
-        .collect();
-    model.functions.extend(new);
-}
-
-/// [`merge_functions`] for the IR: a function of another configuration
-/// is added when it has a value at a span the same-named functions lack,
+/// Adds the functions of another configuration that lower something new:
+/// a function of another configuration is added when it has a value at a span the same-named functions lack,
 /// or calls a function that is added; its calls of the other
 /// configuration's functions go to the added copy, or else to the function
 /// of that name already there.
@@ -1033,7 +997,6 @@ fn lower_parsed(
         Err(e) => (None, super::Depth::Unvalidated(rejection(&e, offset, text))),
     };
     let limit = composed.limit;
-    let functions = lower::lower_module(module, info.as_ref(), full, offset, offset + limit);
     let flow = ir::lower_module(
         module,
         info.as_ref(),
@@ -1042,26 +1005,7 @@ fn lower_parsed(
         offset + limit,
         &import_paths(module, offset, composed),
     );
-    let mut model = Model { functions };
-    // Spans into the user's text; nothing may point past it.
-    let fix = |s: Span| {
-        let s = Span::new(s.start.saturating_sub(offset), s.end.saturating_sub(offset));
-        if s.end > limit {
-            Span::new(limit, limit)
-        } else {
-            s
-        }
-    };
-    for f in &mut model.functions {
-        for e in &mut f.exprs {
-            e.span = fix(e.span);
-        }
-        for b in &mut f.bindings {
-            b.span = fix(b.span);
-        }
-    }
     Lowered {
-        model,
         problems: Vec::new(),
         analysed: true,
         invalid_shaders,

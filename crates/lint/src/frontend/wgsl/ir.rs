@@ -35,8 +35,6 @@ use halfpixel_flow::ir::{
 use halfpixel_flow::ssa::{Builder, Var};
 use naga::{Expression as E, Handle, Module, Statement, TypeInner};
 
-use super::lower::{extend_to_args, is_ident_byte, math_name};
-
 /// Lowers the functions and entry points of `module` whose code lies in the
 /// user's part of the composed text, `text[lo..limit]` (what follows
 /// `limit` is appended by the import resolver; what precedes `lo` is a
@@ -216,7 +214,7 @@ fn scalar_of(kind: naga::ScalarKind) -> Scalar {
 }
 
 /// The IR type of a naga type; pointers are seen through.
-pub(super) fn ty_of(inner: &TypeInner, types: &naga::UniqueArena<naga::Type>) -> Ty {
+fn ty_of(inner: &TypeInner, types: &naga::UniqueArena<naga::Type>) -> Ty {
     match *inner {
         TypeInner::Scalar(s) | TypeInner::Atomic(s) => Ty {
             scalar: scalar_of(s.kind),
@@ -235,9 +233,62 @@ pub(super) fn ty_of(inner: &TypeInner, types: &naga::UniqueArena<naga::Type>) ->
     }
 }
 
+/// The WGSL spelling of a naga math function.
+fn math_name(fun: naga::MathFunction) -> String {
+    use naga::MathFunction as M;
+    match fun {
+        M::SmoothStep => return "smoothstep".into(),
+        M::Atan2 => return "atan2".into(),
+        M::Exp2 => return "exp2".into(),
+        M::Log2 => return "log2".into(),
+        _ => {}
+    }
+    let debug = format!("{fun:?}");
+    let mut chars = debug.chars();
+    match chars.next() {
+        Some(c) => c.to_ascii_lowercase().to_string() + chars.as_str(),
+        None => debug,
+    }
+}
+
+/// naga spans a builtin call by its name only: extends `floor` to
+/// `floor(p.x)` (byte offsets into `text`).
+fn extend_to_args(text: &str, start: usize, end: usize) -> (usize, usize) {
+    let bytes = text.as_bytes();
+    if !bytes[start..end].iter().all(|&b| is_ident_byte(b)) {
+        return (start, end);
+    }
+    let mut i = end;
+    while i < bytes.len() && bytes[i].is_ascii_whitespace() {
+        i += 1;
+    }
+    if i >= bytes.len() || bytes[i] != b'(' {
+        return (start, end);
+    }
+    let mut depth = 0usize;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'(' => depth += 1,
+            b')' => {
+                depth -= 1;
+                if depth == 0 {
+                    return (start, i + 1);
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    (start, end)
+}
+
+pub(super) fn is_ident_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
 /// What field access needs to know of a naga type.
 #[derive(Clone, Copy, PartialEq)]
-pub(super) enum Shape {
+enum Shape {
     Vector(u8),
     Struct(Handle<naga::Type>),
     Other,
@@ -1518,7 +1569,7 @@ impl<'a> Lowerer<'a> {
 /// `info`, or from naga's type resolution when validation failed: an
 /// expression it cannot type, and every expression typed from it, stays
 /// unknown.
-pub(super) fn types(
+fn types(
     module: &Module,
     fun: &naga::Function,
     info: Option<&naga::valid::FunctionInfo>,
