@@ -314,25 +314,27 @@ pub struct Function {
     pub blocks: Vec<Block>,
     /// Closures: the enclosing function.
     pub parent: Option<FunctionId>,
-    /// Method calls that the front end resolved to a function of the
-    /// file, by call value, in order: `self.m(…)` through the `impl` it
-    /// is in, any other receiver (`renderer.rectangle(…)` with `R:
-    /// Renderer`) when one method of the file's inherent `impl`s and trait
-    /// declarations (a bodiless one too) has the name. The call stays a
-    /// [`Callee::Method`] (the API table still reads its name); only
-    /// queries that ask about the callee's parameters follow it.
-    pub self_methods: Vec<(ValueId, FunctionId)>,
+    /// The function of the file each method call calls, where the front
+    /// end resolved it: (call value, callee), sorted by call value. A
+    /// `self.m(…)` through the `impl` it is in; any other receiver
+    /// (`renderer.rectangle(…)` with `R: Renderer`) when one method of the
+    /// file's inherent `impl`s and trait declarations (a bodiless one too)
+    /// has the name. The call stays a [`Callee::Method`] (the API table
+    /// still reads its name); only queries that ask about the callee's
+    /// parameters follow it.
+    pub method_targets: Vec<(ValueId, FunctionId)>,
 }
 
 impl Function {
     pub const ENTRY: BlockId = 0;
 
-    /// The function of the file a method call `v` calls, if known.
-    pub fn self_method(&self, v: ValueId) -> Option<FunctionId> {
-        self.self_methods
+    /// The function of the file a method call `v` calls, if known
+    /// ([`Function::method_targets`]).
+    pub fn method_target(&self, v: ValueId) -> Option<FunctionId> {
+        self.method_targets
             .binary_search_by_key(&v, |(c, _)| *c)
             .ok()
-            .map(|i| self.self_methods[i].1)
+            .map(|i| self.method_targets[i].1)
     }
 
     pub fn value(&self, v: ValueId) -> &Value {

@@ -34,7 +34,7 @@ impl Builder {
                 values: Vec::new(),
                 blocks: Vec::new(),
                 parent: None,
-                self_methods: Vec::new(),
+                method_targets: Vec::new(),
             },
             current: HashMap::new(),
             sealed: Vec::new(),
@@ -51,10 +51,11 @@ impl Builder {
         &self.f
     }
 
-    /// The `self.m(…)` call `call` calls the file's function `target`.
-    pub fn resolve_self_method(&mut self, call: ValueId, target: FunctionId) {
-        self.f.self_methods.push((call, target));
-        self.f.self_methods.sort_unstable();
+    /// The method call `call` calls the file's function `target`
+    /// ([`Function::method_targets`]).
+    pub fn resolve_method(&mut self, call: ValueId, target: FunctionId) {
+        self.f.method_targets.push((call, target));
+        self.f.method_targets.sort_unstable();
     }
 
     pub fn set_parent(&mut self, parent: FunctionId) {

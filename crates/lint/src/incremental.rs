@@ -992,7 +992,7 @@ fn lint_group(
                 *id = *sub_ids.get(id)?;
             }
         }
-        for (_, id) in &mut f.self_methods {
+        for (_, id) in &mut f.method_targets {
             *id = *sub_ids.get(id)?;
         }
     }

@@ -563,7 +563,7 @@ impl Q<'_> {
             Op::Call(callee, args) => {
                 let g = match callee {
                     Callee::Local(g) => Some(*g),
-                    Callee::Method(_) => self.f.self_method(u),
+                    Callee::Method(_) => self.f.method_target(u),
                     _ => None,
                 };
                 g.and_then(|g| gathering.get(g)).is_some_and(|params| {

@@ -459,7 +459,7 @@ impl Q<'_> {
     fn local_callee(&self, call: ValueId) -> Option<FunctionId> {
         match self.op(call) {
             Op::Call(Callee::Local(g), _) => Some(*g),
-            Op::Call(Callee::Method(_), _) => self.f.self_method(call),
+            Op::Call(Callee::Method(_), _) => self.f.method_target(call),
             _ => None,
         }
     }

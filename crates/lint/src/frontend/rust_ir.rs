@@ -1392,7 +1392,7 @@ impl Lowerer<'_> {
             self.nominal.insert(call, t);
         }
         if let Some(target) = target {
-            self.b.resolve_self_method(call, target);
+            self.b.resolve_method(call, target);
         }
         call
     }
