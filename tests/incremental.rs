@@ -273,6 +273,48 @@ fn method_declarations_reach_their_callers() {
     assert_eq!(counts, [1, 0, 0, 1, 0, 1, 1]);
 }
 
+const NOISE: &str =
+    "static PERM: [u8; 16] = [7, 12, 0, 9, 3, 15, 1, 10, 5, 14, 2, 8, 11, 4, 13, 6];
+
+fn hash(i: usize) -> f32 {
+    PERM[i & 15] as f32 / 15.0
+}
+
+pub fn noise(image: &mut image::GrayImage, scale: f32) {
+    let (width, height) = image.dimensions();
+    for y in 0..height {
+        for x in 0..width {
+            let t = x as f32 / scale;
+            let c = t as usize;
+            let w = t.fract();
+            let v = hash(c) + (hash(c + 1) - hash(c)) * w;
+            image.put_pixel(x, y, image::Luma([(v * 255.0) as u8]));
+        }
+    }
+}
+";
+
+/// A read of a permutation table is a hash: edits of the table's
+/// literal (an entry repeated, the table renamed) reach the function that
+/// reads it through a helper.
+#[test]
+fn table_edits_reach_their_readers() {
+    let mut t = vec![NOISE.to_string()];
+    // An entry repeated: a table of data, the cell grid is reported.
+    step(&mut t, |s| s.replacen("[7, 12,", "[7, 7,", 1));
+    step(&mut t, |s| s.replacen("[7, 7,", "[7, 12,", 1));
+    // The table renamed: `PERM` is no item of the file.
+    step(&mut t, |s| s.replacen("static PERM", "static TABLE", 1));
+    step(&mut t, |s| s.replacen("static TABLE", "static PERM", 1));
+    // The reader alone changes.
+    step(&mut t, |s| s.replace("t.fract()", "t - t.floor()"));
+    let counts: Vec<usize> = check_sequence("noise", &t, &RuleFilter::default())
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    assert_eq!(counts, [0, 1, 0, 1, 0, 0]);
+}
+
 #[test]
 fn random_edits_of_the_corpus_agree() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules");

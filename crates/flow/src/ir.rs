@@ -323,6 +323,11 @@ pub struct Function {
     /// still reads its name); only queries that ask about the callee's
     /// parameters follow it.
     pub method_targets: Vec<(ValueId, FunctionId)>,
+    /// Reads of a `const` or `static` of the file whose initializer is a
+    /// permutation table (sorted): a literal array of distinct integers
+    /// in shuffled order, or one such run written twice (Perlin's
+    /// doubled table). What such a table maps a subscript to is a hash.
+    pub permutations: Vec<ValueId>,
 }
 
 impl Function {
@@ -335,6 +340,11 @@ impl Function {
             .binary_search_by_key(&v, |(c, _)| *c)
             .ok()
             .map(|i| self.method_targets[i].1)
+    }
+
+    /// `v` reads a permutation table (see [`Function::permutations`]).
+    pub fn reads_permutation(&self, v: ValueId) -> bool {
+        self.permutations.binary_search(&v).is_ok()
     }
 
     pub fn value(&self, v: ValueId) -> &Value {

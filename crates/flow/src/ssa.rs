@@ -35,6 +35,7 @@ impl Builder {
                 blocks: Vec::new(),
                 parent: None,
                 method_targets: Vec::new(),
+                permutations: Vec::new(),
             },
             current: HashMap::new(),
             sealed: Vec::new(),
@@ -56,6 +57,13 @@ impl Builder {
     pub fn resolve_method(&mut self, call: ValueId, target: FunctionId) {
         self.f.method_targets.push((call, target));
         self.f.method_targets.sort_unstable();
+    }
+
+    /// `v` reads a permutation table ([`Function::permutations`]).
+    pub fn reads_permutation(&mut self, v: ValueId) {
+        if let Err(i) = self.f.permutations.binary_search(&v) {
+            self.f.permutations.insert(i, v);
+        }
     }
 
     pub fn set_parent(&mut self, parent: FunctionId) {

@@ -69,6 +69,8 @@ struct Settings {
 struct PartInfo {
     fn_names: Vec<String>,
     uses: Vec<(String, String)>,
+    /// Its `const`s and `static`s, and which are permutation tables.
+    tables: Vec<(String, bool)>,
     inner_attributes: bool,
     /// The names its lowering looked up among the file's functions.
     looked_up: Vec<String>,
@@ -102,6 +104,7 @@ impl std::hash::Hash for Text {
 struct KeptScope {
     names: Vec<String>,
     uses: Vec<(String, String)>,
+    tables: Vec<(String, bool)>,
     canonical: Vec<(String, String)>,
     scope: rust_ir::FileScope,
 }
@@ -205,6 +208,7 @@ impl Incremental {
                     let info = PartInfo {
                         fn_names: rust_ir::fn_names(&file),
                         uses: rust_ir::use_entries(&file),
+                        tables: rust_ir::tables(&file),
                         inner_attributes: !file.attrs.is_empty(),
                         looked_up: Vec::new(),
                     };
@@ -232,12 +236,16 @@ impl Incremental {
                 .flat_map(|p| infos[p.slot].1.fn_names.iter().map(String::as_str))
         };
         let uses = || parts.iter().flat_map(|p| infos[p.slot].1.uses.iter());
+        let tables = || parts.iter().flat_map(|p| infos[p.slot].1.tables.iter());
         let same_scope = self.scope.as_ref().is_some_and(|kept| {
-            kept.names.iter().map(String::as_str).eq(names()) && kept.uses.iter().eq(uses())
+            kept.names.iter().map(String::as_str).eq(names())
+                && kept.uses.iter().eq(uses())
+                && kept.tables.iter().eq(tables())
         });
         if !same_scope {
             let names: Vec<String> = names().map(str::to_string).collect();
             let uses: Vec<(String, String)> = uses().cloned().collect();
+            let tables: Vec<(String, bool)> = tables().cloned().collect();
             let mut canonical: Vec<(String, String)> = uses
                 .iter()
                 .cloned()
@@ -246,9 +254,11 @@ impl Incremental {
                 .collect();
             canonical.sort();
             self.scope = Some(KeptScope {
-                scope: rust_ir::FileScope::new(uses.iter().cloned(), &names),
+                scope: rust_ir::FileScope::new(uses.iter().cloned(), &names)
+                    .with_tables(tables.iter().filter(|(_, p)| *p).map(|(n, _)| n.clone())),
                 names,
                 uses,
+                tables,
                 canonical,
             });
         }
@@ -273,11 +283,28 @@ impl Incremental {
             }
         }
         let owner = |fid: usize| parts.partition_point(|p| p.first_fn <= fid) - 1;
+        // A `const` or `static` by name: the last part that declares it.
+        let declared: HashMap<&str, usize> = parts
+            .iter()
+            .enumerate()
+            .flat_map(|(i, p)| {
+                infos[p.slot]
+                    .1
+                    .tables
+                    .iter()
+                    .map(move |(n, _)| (n.as_str(), i))
+            })
+            .collect();
         let mut groups = UnionFind::new(parts.len());
         for (i, p) in parts.iter().enumerate() {
             for name in &infos[p.slot].1.looked_up {
                 if let Some(fid) = scope.function(name) {
                     groups.union(i, owner(fid));
+                } else if let Some(&j) = name
+                    .strip_prefix(rust_ir::STATIC)
+                    .and_then(|n| declared.get(n))
+                {
+                    groups.union(i, j);
                 }
             }
         }

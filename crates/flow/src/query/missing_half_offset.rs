@@ -863,7 +863,11 @@ impl Q<'_> {
             | Op::Cast(_)
             | Op::Construct(_)
             | Op::Field(..) => self.mixed(u, m, facts, depth, seen),
-            Op::Index(_, i) if *i == v => self.indexes_a_table(u, 0) || self.offset_by_a_read(v),
+            Op::Index(t, i) if *i == v => {
+                self.f.reads_permutation(strip_use(self.f, *t))
+                    || self.indexes_a_table(u, 0)
+                    || self.offset_by_a_read(v)
+            }
             Op::Call(Callee::Local(callee), args) => {
                 let q = Q {
                     f: &m.functions[*callee],

@@ -22,7 +22,8 @@ use syn::visit::Visit;
 
 /// Lowers a parsed file whose text starts `offset` bytes into the source.
 pub fn lower_file(file: &syn::File, text: &str, offset: usize) -> Module {
-    let scope = FileScope::new(use_entries(file), &fn_names(file));
+    let scope = FileScope::new(use_entries(file), &fn_names(file))
+        .with_tables(tables(file).into_iter().filter_map(|(n, p)| p.then_some(n)));
     let mut module = Module::default();
     lower_into(file, text, offset, &scope, &mut module);
     module
@@ -87,6 +88,9 @@ pub struct FileScope {
     fns: HashMap<String, usize>,
     /// The functions named `T::m` by `m`, when one alone has that name.
     methods: HashMap<String, Option<usize>>,
+    /// The `const`s and `static`s that are permutation tables
+    /// ([`halfpixel_flow::ir::Function::permutations`]).
+    permutations: std::collections::HashSet<String>,
     /// The names looked up among `fns`, in order.
     looked_up: std::cell::RefCell<Vec<String>>,
 }
@@ -112,8 +116,24 @@ impl FileScope {
                 .map(|(i, n)| (n.clone(), i))
                 .collect(),
             methods,
+            permutations: Default::default(),
             looked_up: Default::default(),
         }
+    }
+
+    /// The same scope, where the items named `permutations` are
+    /// permutation tables ([`tables`]).
+    pub fn with_tables(mut self, permutations: impl IntoIterator<Item = String>) -> Self {
+        self.permutations = permutations.into_iter().collect();
+        self
+    }
+
+    /// A name read as a path is a permutation table of the file (the
+    /// lookup is recorded as `static NAME`, so the incremental lint
+    /// groups the reader with the part that declares `NAME`).
+    fn permutation(&self, name: &str) -> bool {
+        self.looked_up.borrow_mut().push(format!("{STATIC}{name}"));
+        self.permutations.contains(name)
     }
 
     /// The function a call of `name` calls, without recording the lookup
@@ -156,6 +176,59 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
         }
     }
     uses
+}
+
+/// What a recorded lookup of a `const` or `static` starts with
+/// ([`FileScope::take_looked_up`]).
+pub const STATIC: &str = "static ";
+
+/// The file's top-level `const` and `static` items, in order, and whether
+/// each is a permutation table: its initializer is a literal array of at
+/// least 16 distinct integer literals neither ascending nor descending
+/// (shuffled, so no ramp or identity table), or one such run written
+/// twice. A table of data (a palette, a profile, a tile map with repeated
+/// entries, a lookup ramp) is none: what it maps a cell to still depends
+/// on where the cell lies.
+pub fn tables(file: &syn::File) -> Vec<(String, bool)> {
+    file.items
+        .iter()
+        .filter_map(|item| match item {
+            syn::Item::Const(c) => Some((c.ident.to_string(), is_permutation(&c.expr))),
+            syn::Item::Static(st) => Some((st.ident.to_string(), is_permutation(&st.expr))),
+            _ => None,
+        })
+        .collect()
+}
+
+fn is_permutation(e: &syn::Expr) -> bool {
+    let syn::Expr::Array(a) = e else {
+        return false;
+    };
+    let entries: Option<Vec<u128>> = a
+        .elems
+        .iter()
+        .map(|e| match e {
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(i),
+                ..
+            }) => i.base10_parse().ok(),
+            _ => None,
+        })
+        .collect();
+    let Some(entries) = entries else {
+        return false;
+    };
+    let half = entries.len() / 2;
+    let run = if entries.len() % 2 == 0 && entries[..half] == entries[half..] {
+        &entries[..half]
+    } else {
+        &entries[..]
+    };
+    let mut sorted = run.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    let monotone = run.windows(2).all(|w| w[0] < w[1]) || run.windows(2).all(|w| w[0] > w[1]);
+    run.len() >= 16 && sorted.len() == run.len() && !monotone
 }
 
 /// The names of the functions [`lower_into`] lowers, in its order.
@@ -904,7 +977,16 @@ impl Lowerer<'_> {
                     }
                 }
                 let name = self.resolve_path(&p.path);
-                self.push(Op::Global(name), Ty::UNKNOWN, span)
+                let table = p.qself.is_none()
+                    && p.path.segments.len() == 1
+                    && self
+                        .scope
+                        .permutation(&p.path.segments[0].ident.to_string());
+                let v = self.push(Op::Global(name), Ty::UNKNOWN, span);
+                if table {
+                    self.b.reads_permutation(v);
+                }
+                v
             }
             syn::Expr::Paren(p) => self.expr(&p.expr),
             syn::Expr::Group(g) => self.expr(&g.expr),
