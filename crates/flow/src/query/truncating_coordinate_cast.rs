@@ -75,30 +75,33 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
 /// Parameter `n` is one of a signed pair (`x: i32, y: i32`, `isize`)
 /// beside an unsigned pair (`w: u32, h: u32`), before or after it: a
 /// rectangle's position, which may lie left of or above the canvas: the
-/// label on the parameter. A `color: u32` after the pair is no size.
+/// label on the parameter. A `color: u32` after the pair is no size. Each
+/// pair `n` can be in is tried (`layer: i32, x: i32, y: i32, w: u32, h:
+/// u32`: `x` is in `layer, x` and in `x, y`, only the second a position).
 fn rectangle_position(params: &[Param], n: usize, callee: &str) -> Option<Evidence> {
     let written = |i: usize, signed: bool| {
         params.get(i).is_some_and(|p| {
             p.annotated && p.ty.width == 1 && p.ty.scalar == (Scalar::Int { signed })
         })
     };
-    let pair = [n.checked_sub(1), Some(n)]
-        .into_iter()
-        .flatten()
-        .find(|&first| written(first, true) && written(first + 1, true))?;
-    let size = [Some(pair + 2), pair.checked_sub(2)]
-        .into_iter()
-        .flatten()
-        .find(|&first| written(first, false) && written(first + 1, false))?;
     let name = |i: usize| &params[i].name;
-    // Types alone also fit an audio mix (`left: i32, right: i32, rate:
-    // u32, channels: u32`) or a range: the names must be a point's and a
-    // size's, a prior, so the fix is unsafe (`drawn_at`).
-    if !crate::names::is_position_pair(name(pair), name(pair + 1))
-        || !crate::names::is_size_pair(name(size), name(size + 1))
-    {
-        return None;
-    }
+    let (pair, size) = [n.checked_sub(1), Some(n)]
+        .into_iter()
+        .flatten()
+        .filter(|&first| written(first, true) && written(first + 1, true))
+        .find_map(|pair| {
+            let size = [Some(pair + 2), pair.checked_sub(2)]
+                .into_iter()
+                .flatten()
+                .find(|&first| written(first, false) && written(first + 1, false))?;
+            // Types alone also fit an audio mix (`left: i32, right: i32,
+            // rate: u32, channels: u32`) or a range: the names must be a
+            // point's and a size's, a prior, so the fix is unsafe
+            // (`drawn_at`).
+            (crate::names::is_position_pair(name(pair), name(pair + 1))
+                && crate::names::is_size_pair(name(size), name(size + 1)))
+            .then_some((pair, size))
+        })?;
     Some(Evidence {
         span: params[n].span,
         message: format!(
