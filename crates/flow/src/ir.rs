@@ -319,9 +319,10 @@ pub struct Function {
     /// `self.m(…)` through the `impl` it is in; any other receiver
     /// (`renderer.rectangle(…)` with `R: Renderer`) when one method of the
     /// file's inherent `impl`s and trait declarations (a bodiless one too)
-    /// has the name. The call stays a [`Callee::Method`] (the API table
-    /// still reads its name); only queries that ask about the callee's
-    /// parameters follow it.
+    /// has the name, and the receiver's known type (an annotation, a
+    /// constructor) is none or that method's own. The call stays a
+    /// [`Callee::Method`] (the API table still reads its name); only
+    /// queries that ask about the callee's parameters follow it.
     pub method_targets: Vec<(ValueId, FunctionId)>,
     /// Reads of a `const` or `static` of the file whose initializer is a
     /// permutation table (sorted): a literal array of distinct integers

@@ -88,6 +88,8 @@ pub struct FileScope {
     fns: HashMap<String, usize>,
     /// The functions named `T::m` by `m`, when one alone has that name.
     methods: HashMap<String, Option<usize>>,
+    /// Each function's `T` (of `T::m`), in the module's order.
+    owners: Vec<Option<String>>,
     /// The `const`s and `static`s that are permutation tables
     /// ([`halfpixel_flow::ir::Function::permutations`]).
     permutations: std::collections::HashSet<String>,
@@ -116,6 +118,10 @@ impl FileScope {
                 .map(|(i, n)| (n.clone(), i))
                 .collect(),
             methods,
+            owners: fns
+                .iter()
+                .map(|n| n.rsplit_once("::").map(|(t, _)| t.to_string()))
+                .collect(),
             permutations: Default::default(),
             looked_up: Default::default(),
         }
@@ -152,6 +158,11 @@ impl FileScope {
     fn method(&self, name: &str) -> Option<usize> {
         self.looked_up.borrow_mut().push(format!(".{name}"));
         self.methods.get(name).copied().flatten()
+    }
+
+    /// The type or trait whose method the function `id` is.
+    fn owner(&self, id: usize) -> Option<&str> {
+        self.owners.get(id)?.as_deref()
     }
 
     fn local_fn(&self, name: &str) -> Option<usize> {
@@ -262,6 +273,7 @@ pub fn lower_into(
         name,
         owner,
         sig,
+        generics,
         body,
     } in &names.items
     {
@@ -271,6 +283,7 @@ pub fn lower_into(
             positions: &positions,
             scope,
             owner: owner.clone(),
+            generics,
             scopes: vec![HashMap::new()],
             loops: Vec::new(),
             aggregates: HashMap::new(),
@@ -326,6 +339,9 @@ struct Item<'a> {
     /// that declares it without a body.
     owner: Option<String>,
     sig: &'a syn::Signature,
+    /// The type parameters in scope: the function's and its `impl`'s or
+    /// trait's (`Self` too).
+    generics: Vec<String>,
     /// `None`: a trait method declared without a body.
     body: Option<&'a syn::Block>,
 }
@@ -337,6 +353,13 @@ struct Collector<'f> {
     owner: Option<String>,
     /// The trait being visited.
     in_trait: Option<String>,
+    /// The type parameters of the `impl` or trait being visited.
+    outer_generics: Vec<String>,
+}
+
+/// The names of the type parameters `g` declares.
+fn type_params(g: &syn::Generics) -> impl Iterator<Item = String> + '_ {
+    g.type_params().map(|t| t.ident.to_string())
 }
 
 impl<'f> Collector<'f> {
@@ -346,10 +369,13 @@ impl<'f> Collector<'f> {
         body: Option<&'f syn::Block>,
         owner: Option<String>,
     ) {
+        let mut generics = self.outer_generics.clone();
+        generics.extend(type_params(&sig.generics));
         self.items.push(Item {
             name: sig.ident.to_string(),
             owner,
             sig,
+            generics,
             body,
         });
     }
@@ -357,17 +383,24 @@ impl<'f> Collector<'f> {
 
 impl<'f> Visit<'f> for Collector<'f> {
     fn visit_item_fn(&mut self, f: &'f syn::ItemFn) {
+        let outer_generics = std::mem::take(&mut self.outer_generics);
         self.push(&f.sig, Some(&f.block), None);
         let owner = self.owner.take();
         let in_trait = self.in_trait.take();
         syn::visit::visit_item_fn(self, f);
         self.owner = owner;
         self.in_trait = in_trait;
+        self.outer_generics = outer_generics;
     }
     fn visit_item_trait(&mut self, t: &'f syn::ItemTrait) {
         let outer = self.in_trait.replace(t.ident.to_string());
+        let generics = type_params(&t.generics)
+            .chain(["Self".to_string()])
+            .collect();
+        let outer_generics = std::mem::replace(&mut self.outer_generics, generics);
         syn::visit::visit_item_trait(self, t);
         self.in_trait = outer;
+        self.outer_generics = outer_generics;
     }
     fn visit_item_impl(&mut self, i: &'f syn::ItemImpl) {
         let owner = match (&i.trait_, &*i.self_ty) {
@@ -377,8 +410,13 @@ impl<'f> Visit<'f> for Collector<'f> {
             _ => None,
         };
         let outer = std::mem::replace(&mut self.owner, owner);
+        let generics = type_params(&i.generics)
+            .chain(["Self".to_string()])
+            .collect();
+        let outer_generics = std::mem::replace(&mut self.outer_generics, generics);
         syn::visit::visit_item_impl(self, i);
         self.owner = outer;
+        self.outer_generics = outer_generics;
     }
     fn visit_impl_item_fn(&mut self, f: &'f syn::ImplItemFn) {
         self.push(&f.sig, Some(&f.block), self.owner.clone());
@@ -511,6 +549,9 @@ struct Lowerer<'a> {
     /// The type of the inherent `impl` the function is in (what `Self`
     /// names).
     owner: Option<String>,
+    /// The type parameters in scope (`Self` too): no type a value is
+    /// known to have.
+    generics: &'a [String],
     scopes: Vec<HashMap<String, Var>>,
     loops: Vec<Loop>,
     /// Tuples and struct literals built here, by field name, so reading a
@@ -582,6 +623,9 @@ impl Lowerer<'_> {
             syn::Type::Group(g) => self.type_path(&g.elem),
             syn::Type::Path(p) if p.qself.is_none() => {
                 let last = p.path.segments.last()?;
+                if p.path.segments.len() == 1 && self.generics.iter().any(|g| last.ident == g) {
+                    return None;
+                }
                 let arg = match &last.arguments {
                     syn::PathArguments::AngleBracketed(a) => a.args.iter().find_map(|g| match g {
                         syn::GenericArgument::Type(t) => Some(t),
@@ -1446,6 +1490,19 @@ impl Lowerer<'_> {
                 },
             );
         let recv_type = self.expr_nominal(&m.receiver, recv);
+        // A receiver of a known type calls that type's method: not the
+        // file's method of another type (`sink: &mut ext::Sink`,
+        // `row: Vec<i32>` beside `Canvas::fill`), nor a trait's
+        // declaration (which of the file's types implement it is not
+        // asked).
+        let target = target.filter(|&id| {
+            let Some(t) = recv_type.as_deref() else {
+                return true;
+            };
+            let base = t.split('<').next().unwrap_or(t);
+            let own = base.rsplit("::").next().unwrap_or(base);
+            self.scope.owner(id).is_none_or(|o| o == own)
+        });
         // A getter of a container gives its element (`images.get_mut(&h)`
         // of `Assets<Image>`), an unwrap the value itself.
         let result_type = recv_type.as_ref().and_then(|t| match name.as_str() {

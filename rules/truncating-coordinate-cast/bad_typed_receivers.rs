@@ -1,0 +1,42 @@
+// Method calls on receivers whose type is the one that declares the
+// method: a parameter and a constructor's value of the file's `Canvas`,
+// and a receiver of an `impl`'s type parameter bounded by the file's
+// trait. Each is a rectangle's position that can lie left of the canvas,
+// where `as i32` moves -0.5 onto column 0 instead of column -1.
+#[derive(Default)]
+pub struct Canvas {
+    px: Vec<u32>,
+    stride: usize,
+}
+
+impl Canvas {
+    pub fn blit(&mut self, x: i32, y: i32, w: u32, h: u32) {
+        for row in y.max(0)..y + h as i32 {
+            for col in x.max(0)..x + w as i32 {
+                if let Some(p) = self.px.get_mut(row as usize * self.stride + col as usize) {
+                    *p = 0;
+                }
+            }
+        }
+    }
+}
+
+pub fn sprite(canvas: &mut Canvas, cx: f32, half: f32) {
+    canvas.blit((cx - half) as i32, 0, 8, 8); //~ truncating-coordinate-cast
+    let mut scratch = Canvas::default();
+    scratch.blit((cx - half) as i32, 0, 8, 8); //~ truncating-coordinate-cast
+}
+
+pub trait Surface {
+    fn fill_rect(&mut self, x: i32, y: i32, w: u32, h: u32);
+}
+
+pub struct Scene<S> {
+    pub surface: S,
+}
+
+impl<S: Surface> Scene<S> {
+    pub fn shadow(&mut self, target: &mut S, cx: f32, spread: f32) {
+        target.fill_rect((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+    }
+}
