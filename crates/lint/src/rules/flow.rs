@@ -27,7 +27,7 @@ pub fn spell(
         FixPlan::AddHalf { target } if target.end <= target.start => None,
         FixPlan::AddHalf { target } => Some((
             "add the half-pixel offset".to_string(),
-            super::wrap_plus_half(span(*target)),
+            plus_half(&source.text, span(*target)),
         )),
         FixPlan::MoveCenterToIntegerCenters { extents } => Some((
             "move the center to (extent - 1) / 2, where integer pixel centers put it".to_string(),
@@ -244,7 +244,7 @@ pub fn spell(
             }
             let message = match center {
                 Some(c) => {
-                    out.extend(super::wrap_plus_half(span(*c)));
+                    out.extend(plus_half(&source.text, span(*c)));
                     format!("divide the pixel center `({index} + 0.5)` by `{extent}`")
                 }
                 None => format!("divide by `{extent}`"),
@@ -263,6 +263,22 @@ pub fn spell(
             )?],
         )),
     }
+}
+
+/// `s + 0.5` in parentheses: the ones already written right around `s`
+/// (`(x as f32)`, a call's `f(x as f32)`) take the `+ 0.5` inside them
+/// (`(x as f32 + 0.5)`), or new ones are written (`(x as f32 + 0.5)`):
+/// never `((x as f32 + 0.5))`.
+fn plus_half(text: &str, s: Span) -> Vec<Edit> {
+    let before = text[..s.start].trim_end();
+    let after = text[s.end..].trim_start();
+    if before.ends_with('(') && after.starts_with(')') {
+        return vec![Edit {
+            span: Span::new(s.end, s.end),
+            replacement: " + 0.5".into(),
+        }];
+    }
+    super::wrap_plus_half(s)
 }
 
 /// `E` of the text `E - 1`.
