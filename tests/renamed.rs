@@ -1,11 +1,12 @@
 //! How much the findings rest on names: every Rust case of the rule corpus
 //! is linted again with each name the file chooses (locals, parameters,
 //! free functions, constants, its structs' fields) renamed to a neutral
-//! one (`zq0`, `zq1`, …; lines kept), and the findings are compared by line
-//! and rule. What is lost (with whether it had a safe fix) and what appears
-//! is recorded in `tests/renamed.txt`, blessed with `HALFPIXEL_BLESS=1`: a
-//! change that makes findings depend on names, or frees them from names,
-//! shows in review. The last line is the figure the README quotes.
+//! one (`zq0`, `zq1`, …; lines kept; methods, paths and attributes are the
+//! API's and stay), and the findings are compared by line and rule. What
+//! is lost (with whether it had a safe fix) and what appears is recorded
+//! in `tests/renamed.txt`, blessed with `HALFPIXEL_BLESS=1`: a change that
+//! makes findings depend on names, or frees them from names, shows in
+//! review. The last line is the figure the README quotes.
 
 use halfpixel::diagnostic::Applicability;
 use halfpixel::source::{Language, SourceFile};
@@ -85,6 +86,11 @@ fn tokens(stream: TokenStream, in_braces: bool, out: &mut Vec<Token>) {
     let trees: Vec<TokenTree> = stream.into_iter().collect();
     for (i, t) in trees.iter().enumerate() {
         match t {
+            // An attribute's words are the API's (`#[spirv(frag_coord)]`).
+            TokenTree::Group(g)
+                if g.delimiter() == Delimiter::Bracket
+                    && (is_punct(i.checked_sub(1).map(|j| &trees[j]), '#')
+                        || is_punct(i.checked_sub(2).map(|j| &trees[j]), '#')) => {}
             TokenTree::Group(g) => {
                 tokens(g.stream(), g.delimiter() == Delimiter::Brace, out);
             }
