@@ -1,6 +1,8 @@
 //! The only place names count: a weak prior that tips an undecided case
-//! (a counter over its own loop bound) towards a pixel index. A finding
-//! that rests on a name never gets a safe fix.
+//! (a counter over its own loop bound) towards a pixel index. No finding
+//! rests on a name alone, and one whose extent is tied to its index by
+//! nothing but a name gets no safe fix (`tests/renamed.rs` measures how
+//! much the findings lean on names).
 
 /// The words of an identifier: `dst_x` → `dst`, `x`; `imageWidth` →
 /// `image`, `width`.
