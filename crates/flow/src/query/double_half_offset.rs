@@ -54,7 +54,7 @@ pub fn double_half_offset(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                     continue;
                 }
                 let paths = q.paths_around(v, base);
-                if paths.stagger || q.in_parity_pass(v, base) {
+                if paths.stagger {
                     continue;
                 }
                 let mut finding = q.double_half_finding(v, base, half, evidence, on_base);
@@ -332,29 +332,6 @@ impl Q<'_> {
             }
         }
         paths
-    }
-
-    /// The sum lies in the body of a loop over every other row (`for row
-    /// in (1..rows).step_by(2)`), an index the base is not computed from:
-    /// a pass over the rows of one parity, a hex or brick stagger as `if
-    /// row % 2 == 1 { c + 0.5 }` is. A loop over every other value of
-    /// the base's own index (`for x in (0..w).step_by(2) { x as f32 + 0.5
-    /// + 0.5 }`) is none.
-    fn in_parity_pass(&self, add: ValueId, base: ValueId) -> bool {
-        let at = self.f.values[add].block;
-        self.f.values.iter().enumerate().any(|(n, val)| {
-            let Op::Next(it) = val.op else {
-                return false;
-            };
-            let it = strip_use(self.f, it);
-            let Op::Call(_, args) = self.op(it) else {
-                return false;
-            };
-            matches!(self.effect(it), Some(Effect::Iter(api::Iter::StepBy)))
-                && args.get(1).and_then(|&s| self.constant(s)) == Some(2.0)
-                && self.dominates(val.block, at)
-                && !self.mentions(base, self.facts.keys[n], add, 0)
-        })
     }
 
     /// The value a base reads: through uses, field reads, casts, derefs.
