@@ -211,15 +211,6 @@ pub(crate) fn analyze(
             stack.extend(f.blocks[b].terminator.successors());
         }
     }
-    let mut differences: HashMap<(Key, Key), Vec<Key>> = HashMap::new();
-    for (v, value) in f.values.iter().enumerate() {
-        if let Op::Binary(BinOp::Sub, a, b) = value.op {
-            let d = differences.entry((keys[a], keys[b])).or_default();
-            if !d.contains(&keys[v]) {
-                d.push(keys[v]);
-            }
-        }
-    }
     let mut pass = Pass {
         f,
         reachable,
@@ -229,7 +220,6 @@ pub(crate) fn analyze(
         values: vec![None; f.values.len()],
         refinements: HashMap::new(),
         refined_keys: HashSet::new(),
-        differences,
     };
     const PASSES: usize = 8;
     for n in 0..=PASSES {
@@ -283,9 +273,6 @@ struct Pass<'a> {
     values: Vec<Option<Interval>>,
     refinements: HashMap<BlockId, Vec<Refinement>>,
     refined_keys: HashSet<Key>,
-    /// The keys of the function's differences `a - b`, by the keys of
-    /// `a` and `b`: what a test `a > b` bounds besides `a` and `b`.
-    differences: HashMap<(Key, Key), Vec<Key>>,
 }
 
 impl Pass<'_> {
@@ -777,18 +764,8 @@ impl Pass<'_> {
         }
     }
 
-    /// `x op y` holds: bound `x` by what is known of `y`, and after `x >
-    /// y` or `x >= y` the difference `x - y` by zero.
+    /// `x op y` holds: bound `x` by what is known of `y`.
     fn compare(&self, x: ValueId, op: BinOp, y: ValueId, b: BlockId, out: &mut Vec<Refinement>) {
-        if matches!(op, BinOp::Gt | BinOp::Ge) {
-            let found = self.differences.get(&(self.keys[x], self.keys[y]));
-            out.extend(found.into_iter().flatten().map(|&key| Refinement {
-                key,
-                component: None,
-                lo: 0.0,
-                hi: f64::INFINITY,
-            }));
-        }
         let yi = self.get(y, b);
         let int = self.f.values[x].ty.is_int();
         let (lo, hi) = match op {
