@@ -1357,16 +1357,6 @@ impl Analyzer<'_> {
                     len: None,
                 },
             },
-            Iter::Pixels => {
-                let count = self
-                    .interner
-                    .key(KeyNode::Method(self.keys[recv], "pixels".into()));
-                self.api_extents.insert(count);
-                Fact::Iterable {
-                    elem: Box::new(Fact::Unknown),
-                    len: Some(count),
-                }
-            }
             Iter::Enumerate => {
                 let pixel = if matches!(self.op(recv), Op::Call(Callee::Method(m), _) if m.starts_with("chunks") || m.starts_with("par_chunks") || m == "rows")
                     || len.is_some_and(|l| self.api_extents.contains(&l))

@@ -101,9 +101,6 @@ pub enum Iter {
     StepBy,
     /// `enumerate_pixels(_mut)`: `(x, y, pixel)`.
     EnumeratePixels,
-    /// `pixels(_mut)`: every pixel of an image, row by row; a count of
-    /// them is a flat pixel index.
-    Pixels,
     /// `chunks_exact(n)`, `par_chunks_mut(n)`: rows of `n` elements.
     Chunks,
     /// `map(|e| …)`, `for_each(|e| …)`, `filter`: the closure gets each element.
@@ -275,8 +272,8 @@ const METHODS: &[(&str, Effect)] = &[
     ("progress", Effect::Iter(Iter::Same)),
     ("progress_with", Effect::Iter(Iter::Same)),
     ("progress_count", Effect::Iter(Iter::Same)),
-    ("pixels", Effect::Iter(Iter::Pixels)),
-    ("pixels_mut", Effect::Iter(Iter::Pixels)),
+    ("pixels", Effect::Iter(Iter::Same)),
+    ("pixels_mut", Effect::Iter(Iter::Same)),
     ("enumerate", Effect::Iter(Iter::Enumerate)),
     ("rev", Effect::Iter(Iter::Rev)),
     ("step_by", Effect::Iter(Iter::StepBy)),
