@@ -194,10 +194,10 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
 pub const STATIC: &str = "static ";
 
 /// The file's top-level `const` and `static` items, in order, and whether
-/// each is a permutation table: its initializer is a literal array of at
-/// least 16 distinct integer literals neither ascending nor descending
-/// (shuffled, so no ramp or identity table), or one such run written
-/// twice. A table of data (a palette, a profile, a tile map with repeated
+/// each is a permutation table: its initializer is a literal array of the
+/// integers `0..n` (n at least 16) in shuffled order (turning between
+/// rising and falling at least every fourth entry: no ramp, rotated ramp
+/// or bell of them), or one such run written twice. A table of data (a palette, a profile, a tile map with repeated
 /// entries, a lookup ramp) is none: what it maps a cell to still depends
 /// on where the cell lies.
 pub fn tables(file: &syn::File) -> Vec<(String, bool)> {
@@ -237,9 +237,15 @@ fn is_permutation(e: &syn::Expr) -> bool {
     };
     let mut sorted = run.to_vec();
     sorted.sort_unstable();
-    sorted.dedup();
-    let monotone = run.windows(2).all(|w| w[0] < w[1]) || run.windows(2).all(|w| w[0] > w[1]);
-    run.len() >= 16 && sorted.len() == run.len() && !monotone
+    let of_its_indices = sorted.iter().zip(0u128..).all(|(v, i)| *v == i);
+    // Where the order turns between rising and falling: a shuffle turns
+    // about every other entry; a ramp, a rotated ramp or a bell-shaped
+    // profile made of the same numbers turns once or twice.
+    let turns = run
+        .windows(3)
+        .filter(|w| (w[0] < w[1]) != (w[1] < w[2]))
+        .count();
+    run.len() >= 16 && of_its_indices && turns >= run.len() / 4
 }
 
 /// The names of the functions [`lower_into`] lowers, in its order.
