@@ -40,3 +40,31 @@ impl<S: Surface> Scene<S> {
         target.fill_rect((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
     }
 }
+
+pub trait Painter {
+    fn paint(&mut self, x: i32, y: i32, w: u32, h: u32);
+}
+
+pub struct Layer {
+    px: Vec<u32>,
+    stride: usize,
+}
+
+impl Painter for Layer {
+    fn paint(&mut self, x: i32, y: i32, w: u32, h: u32) {
+        for row in y.max(0)..y + h as i32 {
+            for col in x.max(0)..x + w as i32 {
+                if let Some(p) = self.px.get_mut(row as usize * self.stride + col as usize) {
+                    *p = 0;
+                }
+            }
+        }
+    }
+}
+
+pub type Screen = Layer;
+
+pub fn glow(layer: &mut Layer, screen: &mut Screen, cx: f32, spread: f32) {
+    layer.paint((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+    screen.paint((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+}

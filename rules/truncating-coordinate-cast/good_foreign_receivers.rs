@@ -30,3 +30,7 @@ pub fn reset(hi: f32, lo: f32) -> Vec<i32> {
     row.fill((lo - hi) as i32);
     row
 }
+
+pub fn tone(c: &mut skia::Canvas, peak: f32, floor_db: f32) {
+    c.fill((peak - floor_db) as i32, 0, 0, 0);
+}

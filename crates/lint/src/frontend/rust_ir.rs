@@ -88,8 +88,6 @@ pub struct FileScope {
     fns: HashMap<String, usize>,
     /// The functions named `T::m` by `m`, when one alone has that name.
     methods: HashMap<String, Option<usize>>,
-    /// Each function's `T` (of `T::m`), in the module's order.
-    owners: Vec<Option<String>>,
     /// The `const`s and `static`s that are permutation tables
     /// ([`halfpixel_flow::ir::Function::permutations`]).
     permutations: std::collections::HashSet<String>,
@@ -118,10 +116,6 @@ impl FileScope {
                 .map(|(i, n)| (n.clone(), i))
                 .collect(),
             methods,
-            owners: fns
-                .iter()
-                .map(|n| n.rsplit_once("::").map(|(t, _)| t.to_string()))
-                .collect(),
             permutations: Default::default(),
             looked_up: Default::default(),
         }
@@ -160,11 +154,6 @@ impl FileScope {
         self.methods.get(name).copied().flatten()
     }
 
-    /// The type or trait whose method the function `id` is.
-    fn owner(&self, id: usize) -> Option<&str> {
-        self.owners.get(id)?.as_deref()
-    }
-
     fn local_fn(&self, name: &str) -> Option<usize> {
         self.looked_up.borrow_mut().push(name.to_string());
         self.fns.get(name).copied()
@@ -187,6 +176,19 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
         }
     }
     uses
+}
+
+/// A type named by another crate's path (`ext::Sink`; not `crate::`,
+/// `self::`, `super::`), a std container or a slice: no type of the file.
+fn is_foreign_type(base: &str) -> bool {
+    const STD: &[&str] = &[
+        "Vec", "VecDeque", "HashMap", "HashSet", "BTreeMap", "BTreeSet", "String", "str", "Option",
+        "Result", "Rc", "Arc", "RefCell", "Cell",
+    ];
+    let mut segments = base.split("::");
+    let first = segments.next().unwrap_or("");
+    let pathed = segments.next().is_some() && !matches!(first, "crate" | "self" | "super");
+    pathed || base.starts_with('[') || STD.contains(&base)
 }
 
 /// What a recorded lookup of a `const` or `static` starts with
@@ -1496,18 +1498,15 @@ impl Lowerer<'_> {
                 },
             );
         let recv_type = self.expr_nominal(&m.receiver, recv);
-        // A receiver of a known type calls that type's method: not the
-        // file's method of another type (`sink: &mut ext::Sink`,
-        // `row: Vec<i32>` beside `Canvas::fill`), nor a trait's
-        // declaration (which of the file's types implement it is not
-        // asked).
-        let target = target.filter(|&id| {
-            let Some(t) = recv_type.as_deref() else {
-                return true;
-            };
-            let base = t.split('<').next().unwrap_or(t);
-            let own = base.rsplit("::").next().unwrap_or(base);
-            self.scope.owner(id).is_none_or(|o| o == own)
+        // A receiver of another crate's type (`sink: &mut ext::Sink`,
+        // `use skia::Canvas`, `row: Vec<i32>` beside `Canvas::fill`) calls
+        // that type's method, not the file's. A type of the file may call
+        // a trait's declaration it implements, or its own method through
+        // an alias.
+        let target = target.filter(|_| {
+            recv_type
+                .as_deref()
+                .is_none_or(|t| !is_foreign_type(t.split('<').next().unwrap_or(t).trim()))
         });
         // A getter of a container gives its element (`images.get_mut(&h)`
         // of `Assets<Image>`), an unwrap the value itself.
