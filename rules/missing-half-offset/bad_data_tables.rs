@@ -1,8 +1,8 @@
 // Cell grids over a table of data, not a permutation: a level profile
 // with repeated entries, an ascending ramp (distinct, but in order), a
-// palette of distinct colours, a rotated identity and a bell made of
-// 0..16 (the integers of a permutation, in an order that keeps
-// neighbouring cells neighbours).
+// palette of distinct colours, and tables of 0..n in an order that keeps
+// neighbouring cells near: a rotated identity, a bell, swapped pairs, and
+// one shuffled only in its first half.
 // What such a table maps a cell to depends on where the cell lies, so
 // cell `c`'s value lands on its first pixel instead of `(c + 0.5) * size`.
 const LEVELS: [u8; 16] = [0, 0, 1, 1, 2, 3, 5, 8, 13, 8, 5, 3, 2, 1, 1, 0];
@@ -13,6 +13,11 @@ const PALETTE: [u32; 16] = [
 ];
 const ROTATED: [u8; 16] = [8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7];
 const BELL: [u8; 16] = [0, 2, 4, 6, 8, 10, 12, 14, 15, 13, 11, 9, 7, 5, 3, 1];
+const SWAPPED: [u8; 16] = [1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14];
+const HALF: [u8; 32] = [
+    9, 2, 14, 5, 0, 11, 7, 13, 3, 15, 1, 8, 12, 6, 10, 4, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
+    26, 27, 28, 29, 30, 31,
+];
 
 pub fn levels(image: &mut image::GrayImage, cell: f32) {
     let (width, height) = image.dimensions();
@@ -50,6 +55,30 @@ pub fn tables(image: &mut image::GrayImage, cell: f32) {
             let c = t as usize;
             let v = PALETTE[c & 15] as f32 + ROTATED[c & 15] as f32 + BELL[c & 15] as f32;
             image.put_pixel(x, y, image::Luma([(v + t.fract()) as u8]));
+        }
+    }
+}
+
+pub fn swapped(image: &mut image::GrayImage, cell: f32) {
+    let (width, height) = image.dimensions();
+    for y in 0..height {
+        for x in 0..width {
+            let t = x as f32 / cell; //~ missing-half-offset
+            let c = t as usize;
+            let v = SWAPPED[c & 15] as f32 + t.fract();
+            image.put_pixel(x, y, image::Luma([v as u8]));
+        }
+    }
+}
+
+pub fn half(image: &mut image::GrayImage, cell: f32) {
+    let (width, height) = image.dimensions();
+    for y in 0..height {
+        for x in 0..width {
+            let t = x as f32 / cell; //~ missing-half-offset
+            let c = t as usize;
+            let v = HALF[c & 31] as f32 + t.fract();
+            image.put_pixel(x, y, image::Luma([v as u8]));
         }
     }
 }

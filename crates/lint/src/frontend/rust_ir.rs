@@ -197,9 +197,9 @@ pub const STATIC: &str = "static ";
 
 /// The file's top-level `const` and `static` items, in order, and whether
 /// each is a permutation table: its initializer is a literal array of the
-/// integers `0..n` (n at least 16) in shuffled order (turning between
-/// rising and falling at least every fourth entry: no ramp, rotated ramp
-/// or bell of them), or one such run written twice. A table of data (a palette, a profile, a tile map with repeated
+/// integers `0..n` (n at least 16) in shuffled order (neighbouring
+/// entries at least n / 4 apart on average: no ramp, rotated ramp, bell
+/// or pair swap of them), or one such run written twice. A table of data (a palette, a profile, a tile map with repeated
 /// entries, a lookup ramp) is none: what it maps a cell to still depends
 /// on where the cell lies.
 pub fn tables(file: &syn::File) -> Vec<(String, bool)> {
@@ -240,14 +240,13 @@ fn is_permutation(e: &syn::Expr) -> bool {
     let mut sorted = run.to_vec();
     sorted.sort_unstable();
     let of_its_indices = sorted.iter().zip(0u128..).all(|(v, i)| *v == i);
-    // Where the order turns between rising and falling: a shuffle turns
-    // about every other entry; a ramp, a rotated ramp or a bell-shaped
-    // profile made of the same numbers turns once or twice.
-    let turns = run
-        .windows(3)
-        .filter(|w| (w[0] < w[1]) != (w[1] < w[2]))
-        .count();
-    run.len() >= 16 && of_its_indices && turns >= run.len() / 4
+    // How far apart neighbouring entries are: about n / 3 on average in a
+    // shuffle of 0..n; a ramp, a rotated ramp, a bell or swapped pairs of
+    // the same numbers keep neighbours near (a mean of 1 or 2), and so
+    // does a table shuffled only in part.
+    let n = run.len() as u128;
+    let spread: u128 = run.windows(2).map(|w| w[0].abs_diff(w[1])).sum();
+    n >= 16 && of_its_indices && 4 * spread >= n * (n - 1)
 }
 
 /// The names of the functions [`lower_into`] lowers, in its order.
