@@ -216,7 +216,7 @@ pub fn is_offset_name(name: &str) -> bool {
     offsetish && !sizeish
 }
 
-/// `x, y`, `tx, ty`, `x0, y0`, `dst_x, dst_y`, `left, top`: a pair of parameters
+/// `x, y`, `x0, y0`, `dst_x, dst_y`, `left, top`: a pair of parameters
 /// named like a point's coordinates (not an offset's, `dx, dy`).
 pub fn is_position_pair(a: &str, b: &str) -> bool {
     if is_offset_name(a) || is_offset_name(b) {
@@ -235,26 +235,39 @@ pub fn is_position_pair(a: &str, b: &str) -> bool {
         .any(|(sep, n)| {
             a.strip_suffix(&format!("{sep}{x}{n}"))
                 .zip(b.strip_suffix(&format!("{sep}{y}{n}")))
-                .is_some_and(|(p, q)| p == q && (p.len() <= 1 || !sep.is_empty()))
+                .is_some_and(|(p, q)| p == q && (p.is_empty() || !sep.is_empty()))
         })
     };
     axes(a, b, "x", "y") || axes(a, b, "left", "top")
 }
 
-/// `w, h`, `width, height`, `dst_w, dst_h`, `tw, th`: a pair of
-/// parameters named like a box's size.
+/// `w, h`, `width, height`, `dst_w, dst_h`: a pair of parameters named
+/// like a box's size.
 pub fn is_size_pair(a: &str, b: &str) -> bool {
     [("w", "h"), ("width", "height")].iter().any(|(w, h)| {
         a == *w && b == *h
             || a.strip_suffix(&format!("_{w}"))
                 .zip(b.strip_suffix(&format!("_{h}")))
                 .is_some_and(|(p, q)| p == q)
-            || (w.len() == 1
-                && a.len() == 2
-                && a.strip_suffix(w)
-                    .zip(b.strip_suffix(h))
-                    .is_some_and(|(p, q)| p == q))
     })
+}
+
+/// `tx, ty, tw, th`, `sx, sy, sw, sh`: a rectangle's position and size
+/// named with one letter before each axis, the same letter for all four
+/// (`vx, vy` beside `w, h` is a velocity, `rx, ry` radii).
+pub fn is_lettered_rectangle(x: &str, y: &str, w: &str, h: &str) -> bool {
+    let letter = |name: &str, axis: char| {
+        let mut c = name.chars();
+        match (c.next(), c.next(), c.next()) {
+            (Some(l), Some(a), None) if a == axis && l.is_ascii_lowercase() => Some(l),
+            _ => None,
+        }
+    };
+    let l = letter(x, 'x');
+    l.is_some()
+        && [letter(y, 'y'), letter(w, 'w'), letter(h, 'h')]
+            .iter()
+            .all(|o| *o == l)
 }
 
 /// `tile_x`, `cell_y`, `chunk_x`: named like the coordinate of a tile or

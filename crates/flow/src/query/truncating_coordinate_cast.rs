@@ -98,8 +98,9 @@ fn rectangle_position(params: &[Param], n: usize, callee: &str) -> Option<Eviden
             // rate: u32, channels: u32`) or a range: the names must be a
             // point's and a size's, a prior, so the fix is unsafe
             // (`drawn_at`).
-            (crate::names::is_position_pair(name(pair), name(pair + 1))
-                && crate::names::is_size_pair(name(size), name(size + 1)))
+            let (x, y, w, h) = (name(pair), name(pair + 1), name(size), name(size + 1));
+            ((crate::names::is_position_pair(x, y) && crate::names::is_size_pair(w, h))
+                || crate::names::is_lettered_rectangle(x, y, w, h))
             .then_some((pair, size))
         })?;
     Some(Evidence {
