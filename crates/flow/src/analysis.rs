@@ -514,22 +514,24 @@ impl Analyzer<'_> {
     }
 
     fn key_of(&mut self, v: ValueId) -> Key {
-        let node = match self.op(v).clone() {
-            Op::Param(n) => KeyNode::Param(self.fid, n),
-            Op::Global(g) => KeyNode::Global(g),
-            Op::Const(c) => KeyNode::Const(c.to_bits()),
+        let f = self.f;
+        let node = match &f.values[v].op {
+            &Op::Param(n) => KeyNode::Param(self.fid, n),
+            Op::Global(g) => KeyNode::Global(g.clone()),
+            &Op::Const(c) => KeyNode::Const(c.to_bits()),
             // A splat of a constant is that constant (`vec2<f32>(64.0)`).
             Op::Construct(_) if self.const_of(v).is_some() => {
                 KeyNode::Const(self.const_of(v).unwrap_or(0.0).to_bits())
             }
             Op::Cast(x) | Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => {
-                return self.keys[x]
+                return self.keys[*x]
             }
             Op::Field(b, name) => {
+                let b = *b;
                 // `(w, h) = img.dimensions()`: `.0` is `img.width()`.
-                if let Op::Call(Callee::Method(m), args) = self.op(b).clone() {
-                    if api::method_effect(&m) == Some(Effect::Dimension(Dim::Both)) {
-                        if let Some(axis) = axis_method(&name) {
+                if let Op::Call(Callee::Method(m), args) = &f.values[b].op {
+                    if api::method_effect(m) == Some(Effect::Dimension(Dim::Both)) {
+                        if let Some(axis) = axis_method(name) {
                             let k = self
                                 .interner
                                 .key(KeyNode::Method(self.keys[args[0]], axis.into()));
@@ -541,7 +543,7 @@ impl Analyzer<'_> {
                 let name = match name.as_str() {
                     "0" => "x".to_string(),
                     "1" => "y".to_string(),
-                    _ => name,
+                    _ => name.clone(),
                 };
                 // `v.zw.x` is `v.z`: one component, whatever the swizzles.
                 if let Op::Field(bb, outer) = self.op(b) {
@@ -559,12 +561,12 @@ impl Analyzer<'_> {
                 }
                 KeyNode::Field(self.keys[b], name)
             }
-            Op::Index(b, i) => match self.const_of(i) {
+            &Op::Index(b, i) => match self.const_of(i) {
                 Some(0.0) => KeyNode::Field(self.keys[b], "x".into()),
                 Some(1.0) => KeyNode::Field(self.keys[b], "y".into()),
                 _ => KeyNode::Unique(self.fid, v),
             },
-            Op::Call(Callee::Method(m), args) => match api::method_effect(&m) {
+            Op::Call(Callee::Method(m), args) => match api::method_effect(m) {
                 Some(Effect::Convert | Effect::Unwrap) => return self.keys[args[0]],
                 Some(Effect::Dimension(d)) if args.len() == 1 => {
                     // The extents of `ImageBuffer::new(w, h)` are `w` and `h`.
@@ -593,7 +595,7 @@ impl Analyzer<'_> {
                 }
                 _ => KeyNode::Unique(self.fid, v),
             },
-            Op::Call(Callee::Path(p), args) => match api::path_effect(&p) {
+            Op::Call(Callee::Path(p), args) => match api::path_effect(p) {
                 Some(Effect::Convert) if args.len() == 1 => return self.keys[args[0]],
                 Some(Effect::Dimension(_)) => {
                     let ks = args.iter().take(1).map(|a| self.keys[*a]).collect();
@@ -603,7 +605,7 @@ impl Analyzer<'_> {
                 }
                 _ => KeyNode::Unique(self.fid, v),
             },
-            Op::Binary(op, a, b) => KeyNode::Binary(op, self.keys[a], self.keys[b]),
+            &Op::Binary(op, a, b) => KeyNode::Binary(op, self.keys[a], self.keys[b]),
             Op::Phi(ins) => {
                 let mut ks = ins
                     .iter()
@@ -648,10 +650,11 @@ impl Analyzer<'_> {
     }
 
     fn transfer(&mut self, v: ValueId) -> Fact {
-        let value = &self.f.values[v];
+        let f = self.f;
+        let value = &f.values[v];
         let ty = value.ty;
-        match value.op.clone() {
-            Op::Param(n) => {
+        match &value.op {
+            &Op::Param(n) => {
                 let p = &self.f.params[n];
                 if p.builtin == Some(Builtin::InvocationId) {
                     return Fact::Index(Index {
@@ -682,7 +685,7 @@ impl Analyzer<'_> {
                     _ => Fact::Unknown,
                 }
             }
-            Op::Range {
+            &Op::Range {
                 start,
                 end: Some(end),
                 inclusive,
@@ -723,12 +726,12 @@ impl Analyzer<'_> {
                     len: Some(extent),
                 }
             }
-            Op::Next(it) => match &self.facts[it] {
+            &Op::Next(it) => match &self.facts[it] {
                 Fact::Iterable { elem, .. } => self.rooted(elem, v),
                 _ => Fact::Unknown,
             },
-            Op::LambdaParam(n) => self.lambda_param(v, n),
-            Op::Field(b, name) => match &self.facts[b] {
+            &Op::LambdaParam(n) => self.lambda_param(v, n),
+            Op::Field(b, name) => match &self.facts[*b] {
                 Fact::Tuple(parts) => {
                     let i = match name.as_str() {
                         "x" | "0" => 0,
@@ -742,8 +745,8 @@ impl Analyzer<'_> {
                         .unwrap_or(Fact::Unknown)
                 }
                 // A component of a vector of samples is one sample.
-                Fact::Random { lo, hi } if is_swizzle(&name) => Fact::Random { lo: *lo, hi: *hi },
-                Fact::Index(index) if index.width > 1 && is_swizzle(&name) => Fact::Index(Index {
+                Fact::Random { lo, hi } if is_swizzle(name) => Fact::Random { lo: *lo, hi: *hi },
+                Fact::Index(index) if index.width > 1 && is_swizzle(name) => Fact::Index(Index {
                     extent: None,
                     root: v,
                     width: name.len() as u8,
@@ -751,14 +754,14 @@ impl Analyzer<'_> {
                 }),
                 _ => Fact::Unknown,
             },
-            Op::Cast(x) => self.converted(x, ty),
-            Op::Use(x) => self.facts[x].clone(),
-            Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.facts[x].clone(),
+            &Op::Cast(x) => self.converted(x, ty),
+            &Op::Use(x) => self.facts[x].clone(),
+            &Op::Unary(UnOp::Deref | UnOp::Ref, x) => self.facts[x].clone(),
             Op::Construct(parts) => {
                 // A vector of samples is a sample; a tuple of them is two
                 // samples, read back field by field.
                 if ty.width >= 2 {
-                    if let Some(r) = self.same_random(&parts) {
+                    if let Some(r) = self.same_random(parts) {
                         return r;
                     }
                 }
@@ -768,9 +771,9 @@ impl Analyzer<'_> {
                     Fact::Unknown
                 }
             }
-            Op::Binary(op, a, b) => self.binary(v, op, a, b),
-            Op::Phi(ins) => self.phi(v, &ins),
-            Op::Call(callee, args) => self.call(v, &callee, &args, ty),
+            &Op::Binary(op, a, b) => self.binary(v, op, a, b),
+            Op::Phi(ins) => self.phi(v, ins),
+            Op::Call(callee, args) => self.call(v, callee, args, ty),
             _ => Fact::Unknown,
         }
     }
