@@ -4,7 +4,7 @@
 //! blocks they dominate; calls of the file's own functions use summaries,
 //! and their parameters take the facts every caller passes.
 
-use std::collections::{HashMap, HashSet};
+use crate::hash::{HashMap, HashSet};
 
 use crate::api::{self, Dim, Effect, Iter};
 use crate::facts::{Evidence, Fact, Index, Key, Offset, Pixelness};
@@ -186,10 +186,10 @@ pub fn analyze(m: &Module) -> ModuleFacts {
                     facts: vec![Fact::Unknown; f.values.len()],
                     keys: vec![0; f.values.len()],
                     users: users(f),
-                    lambda_of: HashMap::new(),
-                    api_extents: HashSet::new(),
+                    lambda_of: HashMap::default(),
+                    api_extents: HashSet::default(),
                     idom: Vec::new(),
-                    bounds: HashMap::new(),
+                    bounds: HashMap::default(),
                 };
                 a.run()
             })
@@ -1531,7 +1531,7 @@ impl Analyzer<'_> {
     /// Keys of values a pixel read or write takes as coordinates. (A flat
     /// subscript `y * w + x` is no proof: tables are laid out that way too.)
     fn pixel_coordinates(&self) -> HashSet<Key> {
-        let mut out = HashSet::new();
+        let mut out = HashSet::default();
         for block in &self.f.blocks {
             for &v in &block.values {
                 let Op::Call(callee, args) = self.op(v) else {

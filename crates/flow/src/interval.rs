@@ -10,7 +10,7 @@
 //! that only grows from 0 stays non-negative). A branch condition bounds
 //! the values it tests (by key) in the blocks it dominates.
 
-use std::collections::{HashMap, HashSet};
+use crate::hash::{HashMap, HashSet};
 
 use crate::api::{self, Effect};
 use crate::facts::{Evidence, Fact, Key, Offset};
@@ -218,8 +218,8 @@ pub(crate) fn analyze(
         facts,
         idom,
         values: vec![None; f.values.len()],
-        refinements: HashMap::new(),
-        refined_keys: HashSet::new(),
+        refinements: HashMap::default(),
+        refined_keys: HashSet::default(),
     };
     const PASSES: usize = 8;
     for n in 0..=PASSES {

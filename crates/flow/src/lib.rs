@@ -13,6 +13,7 @@ pub mod analysis;
 pub mod api;
 pub mod dump;
 pub mod facts;
+pub mod hash;
 pub mod interval;
 pub mod ir;
 pub mod names;

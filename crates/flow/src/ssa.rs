@@ -5,7 +5,7 @@
 //! every use; phis appear where control flow joins and are removed again
 //! when trivial.
 
-use std::collections::HashMap;
+use crate::hash::HashMap;
 
 use crate::ir::*;
 
@@ -37,9 +37,9 @@ impl Builder {
                 method_targets: Vec::new(),
                 permutations: Vec::new(),
             },
-            current: HashMap::new(),
+            current: HashMap::default(),
             sealed: Vec::new(),
-            incomplete: HashMap::new(),
+            incomplete: HashMap::default(),
             var_types: Vec::new(),
             forward: Vec::new(),
         };

@@ -11,7 +11,7 @@
 //! `image::ImageBuffer::from_fn`. What a call does is not decided here but
 //! by `halfpixel_flow::api`.
 
-use std::collections::HashMap;
+use halfpixel_flow::hash::HashMap;
 
 use halfpixel_flow::ir::{
     BinOp, Builtin, Callee, Module, Op, Param, Scalar, Span, Terminator, Ty, UnOp, ValueId,
@@ -99,7 +99,7 @@ impl FileScope {
     /// `uses` as [`use_entries`] lists them (later ones win), `fns` in the
     /// order of the module's functions.
     pub fn new(uses: impl IntoIterator<Item = (String, String)>, fns: &[String]) -> Self {
-        let mut methods: HashMap<String, Option<usize>> = HashMap::new();
+        let mut methods: HashMap<String, Option<usize>> = HashMap::default();
         for (i, n) in fns.iter().enumerate() {
             if let Some((_, m)) = n.rsplit_once("::") {
                 methods
@@ -291,13 +291,13 @@ pub fn lower_into(
             scope,
             owner: owner.clone(),
             generics,
-            scopes: vec![HashMap::new()],
+            scopes: vec![HashMap::default()],
             loops: Vec::new(),
-            aggregates: HashMap::new(),
+            aggregates: HashMap::default(),
             block: 0,
             lambda_depth: 0,
-            nominal: HashMap::new(),
-            var_nominal: HashMap::new(),
+            nominal: HashMap::default(),
+            var_nominal: HashMap::default(),
         };
         for (i, input) in sig.inputs.iter().enumerate() {
             match input {
@@ -610,7 +610,7 @@ impl Lowerer<'_> {
     }
 
     fn scoped<T>(&mut self, f: impl FnOnce(&mut Self) -> T) -> T {
-        self.scopes.push(HashMap::new());
+        self.scopes.push(HashMap::default());
         let r = f(self);
         self.scopes.pop();
         r
@@ -1606,7 +1606,7 @@ impl Lowerer<'_> {
             }
             l.b.terminate(l.block, Terminator::Jump(join));
             l.scopes.pop();
-            l.scopes.push(HashMap::new());
+            l.scopes.push(HashMap::default());
             l.block = otherwise;
             let ev = i.else_branch.as_ref().map(|(_, e)| l.expr(e));
             if let (Some(ev), Some(_)) = (ev, tv) {
