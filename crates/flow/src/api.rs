@@ -384,13 +384,36 @@ pub fn is_gather(path: &str) -> bool {
     GATHERS.iter().any(|p| path_matches(path, p))
 }
 
+/// The effect of the method `name` (`floor`, or `Image::width` from
+/// [`typed_method`]): of entries spelled alike, the first. Looked up in
+/// maps built once: scanning the tables per call cost a thirtieth of a
+/// lint.
 pub fn method_effect(name: &str) -> Option<Effect> {
+    type ByName = crate::hash::HashMap<&'static str, Effect>;
+    type ByTyped = crate::hash::HashMap<(&'static str, &'static str), Effect>;
+    static BY_NAME: std::sync::OnceLock<ByName> = std::sync::OnceLock::new();
+    static BY_TYPED: std::sync::OnceLock<ByTyped> = std::sync::OnceLock::new();
     match name.split_once("::") {
-        None => METHODS.iter().find(|(m, _)| *m == name).map(|(_, e)| *e),
-        Some((ty, method)) => TYPED_METHODS
-            .iter()
-            .find(|(_, t, m, _)| *t == ty && *m == method)
-            .map(|(.., e)| *e),
+        None => {
+            let by_name = BY_NAME.get_or_init(|| {
+                let mut map = ByName::default();
+                for &(m, e) in METHODS {
+                    map.entry(m).or_insert(e);
+                }
+                map
+            });
+            by_name.get(name).copied()
+        }
+        Some((ty, method)) => {
+            let by_typed = BY_TYPED.get_or_init(|| {
+                let mut map = ByTyped::default();
+                for &(_, t, m, e) in TYPED_METHODS {
+                    map.entry((t, m)).or_insert(e);
+                }
+                map
+            });
+            by_typed.get(&(ty, method)).copied()
+        }
     }
 }
 
