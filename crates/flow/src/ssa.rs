@@ -163,7 +163,7 @@ impl Builder {
         if let Some(v) = self.current.get(&(block, var)) {
             return self.resolve(*v);
         }
-        let (ty, name) = self.var_types[var.0].clone();
+        let ty = self.var_types[var.0].0;
         let v = if !self.sealed[block] {
             let phi = self.push_phi(block, ty);
             self.incomplete.entry(block).or_default().push((var, phi));
@@ -178,8 +178,10 @@ impl Builder {
             self.def(block, var, phi);
             self.fill_phi(block, var, phi)
         };
-        if let Some(n) = name {
-            self.set_name(v, &n);
+        // The var's name, cloned only where the value has none yet.
+        let r = self.resolve(v);
+        if self.f.values[r].name.is_none() {
+            self.f.values[r].name = self.var_types[var.0].1.clone();
         }
         self.def(block, var, v);
         v
