@@ -393,7 +393,10 @@ pub fn method_effect(name: &str) -> Option<Effect> {
     type ByTyped = crate::hash::HashMap<(&'static str, &'static str), Effect>;
     static BY_NAME: std::sync::OnceLock<ByName> = std::sync::OnceLock::new();
     static BY_TYPED: std::sync::OnceLock<ByTyped> = std::sync::OnceLock::new();
-    match name.split_once("::") {
+    // `split_once("::")` built a substring searcher per call.
+    let b = name.as_bytes();
+    let sep = (1..b.len()).find(|&i| b[i - 1] == b':' && b[i] == b':');
+    match sep.map(|i| (&name[..i - 1], &name[i + 1..])) {
         None => {
             let by_name = BY_NAME.get_or_init(|| {
                 let mut map = ByName::default();
