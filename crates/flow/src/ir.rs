@@ -219,15 +219,66 @@ pub enum Op {
 }
 
 impl Op {
-    pub fn operands(&self) -> Vec<ValueId> {
+    /// The values the op reads, in order (a phi's inputs by predecessor),
+    /// without allocating: every walk over a function calls this per value.
+    pub fn operands(&self) -> Operands<'_> {
+        let none = Operands {
+            fixed: [0; 2],
+            next: 0,
+            len: 0,
+            list: [].iter(),
+            phi: [].iter(),
+        };
+        let fixed = |fixed: [ValueId; 2], len: u8| Operands {
+            fixed,
+            len,
+            ..none.clone()
+        };
         match self {
-            Op::Const(_) | Op::Param(_) | Op::Global(_) | Op::Undef | Op::LambdaParam(_) => vec![],
-            Op::Phi(ins) => ins.iter().map(|(_, v)| *v).collect(),
-            Op::Unary(_, v) | Op::Cast(v) | Op::Field(v, _) | Op::Next(v) | Op::Use(v) => vec![*v],
-            Op::Binary(_, a, b) | Op::Index(a, b) => vec![*a, *b],
-            Op::Construct(vs) | Op::Call(_, vs) | Op::Opaque(vs) | Op::Lambda(vs) => vs.clone(),
-            Op::Range { start, end, .. } => start.iter().chain(end.iter()).copied().collect(),
+            Op::Const(_) | Op::Param(_) | Op::Global(_) | Op::Undef | Op::LambdaParam(_) => none,
+            Op::Phi(ins) => Operands {
+                phi: ins.iter(),
+                ..none
+            },
+            Op::Unary(_, v) | Op::Cast(v) | Op::Field(v, _) | Op::Next(v) | Op::Use(v) => {
+                fixed([*v, 0], 1)
+            }
+            Op::Binary(_, a, b) | Op::Index(a, b) => fixed([*a, *b], 2),
+            Op::Construct(vs) | Op::Call(_, vs) | Op::Opaque(vs) | Op::Lambda(vs) => Operands {
+                list: vs.iter(),
+                ..none
+            },
+            Op::Range { start, end, .. } => match (start, end) {
+                (Some(s), Some(e)) => fixed([*s, *e], 2),
+                (Some(v), None) | (None, Some(v)) => fixed([*v, 0], 1),
+                (None, None) => none,
+            },
         }
+    }
+}
+
+/// The iterator [`Op::operands`] returns.
+#[derive(Clone, Debug)]
+pub struct Operands<'a> {
+    fixed: [ValueId; 2],
+    next: u8,
+    len: u8,
+    list: std::slice::Iter<'a, ValueId>,
+    phi: std::slice::Iter<'a, (BlockId, ValueId)>,
+}
+
+impl Iterator for Operands<'_> {
+    type Item = ValueId;
+    #[inline]
+    fn next(&mut self) -> Option<ValueId> {
+        if self.next < self.len {
+            self.next += 1;
+            return Some(self.fixed[self.next as usize - 1]);
+        }
+        if let Some(v) = self.list.next() {
+            return Some(*v);
+        }
+        self.phi.next().map(|(_, v)| *v)
     }
 }
 

@@ -481,7 +481,7 @@ impl Q<'_> {
                     continue;
                 }
                 if depth < 8 {
-                    stack.extend(self.op(c).operands().into_iter().map(|o| (o, depth + 1)));
+                    stack.extend(self.op(c).operands().map(|o| (o, depth + 1)));
                 }
             }
             saw_taint && saw_x && !saw_other
