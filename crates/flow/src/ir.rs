@@ -308,14 +308,16 @@ pub enum Terminator {
 }
 
 impl Terminator {
-    pub fn successors(&self) -> Vec<BlockId> {
-        match self {
-            Terminator::Jump(b) => vec![*b],
+    /// The blocks control goes to next, in order, without allocating.
+    pub fn successors(&self) -> std::iter::Take<std::array::IntoIter<BlockId, 2>> {
+        let (blocks, n) = match self {
+            Terminator::Jump(b) => ([*b, 0], 1),
             Terminator::Branch {
                 then, otherwise, ..
-            } => vec![*then, *otherwise],
-            Terminator::Return(_) | Terminator::Unreachable => vec![],
-        }
+            } => ([*then, *otherwise], 2),
+            Terminator::Return(_) | Terminator::Unreachable => ([0, 0], 0),
+        };
+        blocks.into_iter().take(n)
     }
 }
 
@@ -416,10 +418,8 @@ impl Function {
             stack.push((0, 0));
         }
         while let Some((b, i)) = stack.pop() {
-            let succs = self.blocks[b].terminator.successors();
-            if i < succs.len() {
+            if let Some(s) = self.blocks[b].terminator.successors().nth(i) {
                 stack.push((b, i + 1));
-                let s = succs[i];
                 if !seen[s] {
                     seen[s] = true;
                     stack.push((s, 0));
