@@ -34,3 +34,8 @@ pub fn reset(hi: f32, lo: f32) -> Vec<i32> {
 pub fn tone(c: &mut skia::Canvas, peak: f32, floor_db: f32) {
     c.fill((peak - floor_db) as i32, 0, 0, 0);
 }
+
+pub fn boxed(peak: f32, floor_db: f32) {
+    let mut s = Box::new(ext::Sink::new());
+    s.fill((peak - floor_db) as i32, 0, 0, 0);
+}

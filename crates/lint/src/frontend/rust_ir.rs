@@ -1461,6 +1461,11 @@ impl Lowerer<'_> {
             }
             _ => None,
         };
+        // `Box::new(x)`, `Rc::new(x)`: a pointer to a value of `x`'s type.
+        let constructed = match constructed.as_deref() {
+            Some("Box" | "Rc" | "Arc") if args.len() == 1 => self.nominal_of(args[0]).cloned(),
+            _ => constructed,
+        };
         let call = self.push(Op::Call(callee, args), ty, span);
         if let Some(t) = constructed {
             self.nominal.insert(call, t);
