@@ -39,3 +39,9 @@ pub fn boxed(peak: f32, floor_db: f32) {
     let mut s = Box::new(ext::Sink::new());
     s.fill((peak - floor_db) as i32, 0, 0, 0);
 }
+
+pub type Surface = skia::Canvas;
+
+pub fn aliased(s: &mut Surface, peak: f32, floor_db: f32) {
+    s.fill((peak - floor_db) as i32, 0, 0, 0);
+}

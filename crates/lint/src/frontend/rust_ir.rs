@@ -166,13 +166,28 @@ impl FileScope {
     }
 }
 
-/// The `(name, path)` of each name the file's top-level `use` items bring
-/// into scope, in order.
+/// The `(name, path)` of each name the file's top-level `use` items and
+/// type aliases bring into scope, in order.
 pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
     let mut uses = Vec::new();
     for item in &file.items {
-        if let syn::Item::Use(u) = item {
-            collect_use(&u.tree, &mut Vec::new(), &mut uses);
+        match item {
+            syn::Item::Use(u) => collect_use(&u.tree, &mut Vec::new(), &mut uses),
+            // `type Surface = skia::Canvas;` names a type as a `use` would.
+            syn::Item::Type(t) if t.generics.params.is_empty() => {
+                if let syn::Type::Path(p) = &*t.ty {
+                    if p.qself.is_none() && p.path.leading_colon.is_none() {
+                        let path: Vec<String> = p
+                            .path
+                            .segments
+                            .iter()
+                            .map(|s| s.ident.to_string())
+                            .collect();
+                        uses.push((t.ident.to_string(), path.join("::")));
+                    }
+                }
+            }
+            _ => {}
         }
     }
     uses
