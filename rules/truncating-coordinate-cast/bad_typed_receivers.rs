@@ -68,3 +68,30 @@ pub fn glow(layer: &mut Layer, screen: &mut Screen, cx: f32, spread: f32) {
     layer.paint((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
     screen.paint((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
 }
+
+pub mod gfx {
+    pub struct Board {
+        pub px: Vec<u32>,
+        pub stride: usize,
+    }
+
+    impl Board {
+        pub fn stamp(&mut self, x: i32, y: i32, w: u32, h: u32) {
+            for row in y.max(0)..y + h as i32 {
+                for col in x.max(0)..x + w as i32 {
+                    let i = row as usize * self.stride + col as usize;
+                    if let Some(p) = self.px.get_mut(i) {
+                        *p = 0;
+                    }
+                }
+            }
+        }
+    }
+}
+
+use gfx::Board;
+
+pub fn mark(board: &mut Board, other: &mut gfx::Board, cx: f32, spread: f32) {
+    board.stamp((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+    other.stamp((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+}

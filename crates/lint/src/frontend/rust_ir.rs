@@ -108,8 +108,21 @@ impl FileScope {
                     .or_insert(Some(i));
             }
         }
+        let mut uses: HashMap<String, String> = uses.into_iter().collect();
+        // `use gfx::Canvas` of the file's own `mod gfx`: `crate::gfx::Canvas`.
+        let local: HashMap<String, String> = uses
+            .iter()
+            .filter(|(_, path)| path.starts_with("crate::"))
+            .map(|(name, path)| (name.clone(), path.clone()))
+            .collect();
+        for path in uses.values_mut() {
+            let first = path.split("::").next().unwrap_or_default();
+            if let Some(full) = local.get(first).filter(|full| *full != path) {
+                *path = format!("{full}{}", &path[first.len()..]);
+            }
+        }
         FileScope {
-            uses: uses.into_iter().collect(),
+            uses,
             fns: fns
                 .iter()
                 .enumerate()
@@ -166,13 +179,23 @@ impl FileScope {
     }
 }
 
-/// The `(name, path)` of each name the file's top-level `use` items and
-/// type aliases bring into scope, in order.
+/// The `(name, path)` of each name the file's top-level `use` items, type
+/// aliases, types and inline modules bring into scope, in order.
 pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
     let mut uses = Vec::new();
     for item in &file.items {
         match item {
             syn::Item::Use(u) => collect_use(&u.tree, &mut Vec::new(), &mut uses),
+            // The file's own types and inline modules: `crate::Canvas`,
+            // whatever a glob import brings.
+            syn::Item::Struct(syn::ItemStruct { ident, .. })
+            | syn::Item::Enum(syn::ItemEnum { ident, .. })
+            | syn::Item::Union(syn::ItemUnion { ident, .. }) => {
+                uses.push((ident.to_string(), format!("crate::{ident}")));
+            }
+            syn::Item::Mod(m) if m.content.is_some() => {
+                uses.push((m.ident.to_string(), format!("crate::{}", m.ident)));
+            }
             // `type Surface = skia::Canvas;` names a type as a `use` would.
             syn::Item::Type(t) if t.generics.params.is_empty() => {
                 if let syn::Type::Path(p) = &*t.ty {
