@@ -115,7 +115,10 @@ impl FileScope {
             .filter(|(_, path)| path.starts_with("crate::"))
             .map(|(name, path)| (name.clone(), path.clone()))
             .collect();
-        for path in uses.values_mut() {
+        for (name, path) in uses.iter_mut() {
+            if name.starts_with(GLOB) {
+                continue;
+            }
             let first = path.split("::").next().unwrap_or_default();
             if let Some(full) = local.get(first).filter(|full| *full != path) {
                 *path = format!("{full}{}", &path[first.len()..]);
@@ -197,7 +200,7 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
                 uses.push((m.ident.to_string(), format!("crate::{}", m.ident)));
             }
             // `type Surface = skia::Canvas;` names a type as a `use` would.
-            syn::Item::Type(t) if t.generics.params.is_empty() => {
+            syn::Item::Type(t) => {
                 if let syn::Type::Path(p) = &*t.ty {
                     if p.qself.is_none() && p.path.leading_colon.is_none() {
                         let path: Vec<String> = p
@@ -699,7 +702,12 @@ impl Lowerer<'_> {
     /// names, through the file's glob import (the first, when several).
     fn resolve_type(&self, path: &syn::Path) -> String {
         let resolved = self.resolve_path(path);
-        if path.segments.len() != 1 || self.scope.uses.contains_key(&resolved) {
+        let named = path.segments.len() == 1
+            && self
+                .scope
+                .uses
+                .contains_key(&path.segments[0].ident.to_string());
+        if path.segments.len() != 1 || named {
             return resolved;
         }
         let mut globs: Vec<&String> = self
@@ -1487,7 +1495,9 @@ impl Lowerer<'_> {
         };
         // `Image::new_fill(…)`, `T::default()`: a value of the type `T`.
         let constructed = match (&callee, &*c.func) {
-            (Callee::Path(_), syn::Expr::Path(p)) if p.path.segments.len() >= 2 => {
+            (Callee::Path(_) | Callee::Local(_), syn::Expr::Path(p))
+                if p.path.segments.len() >= 2 =>
+            {
                 let f = p.path.segments.last().map(|s| s.ident.to_string());
                 let constructor = f.is_some_and(|f| {
                     f == "new" || f == "default" || f.starts_with("new_") || f.starts_with("from_")
@@ -1499,10 +1509,14 @@ impl Lowerer<'_> {
             }
             _ => None,
         };
-        // `Box::new(x)`, `Rc::new(x)`: a pointer to a value of `x`'s type.
-        let constructed = match constructed.as_deref() {
-            Some("Box" | "Rc" | "Arc") if args.len() == 1 => self.nominal_of(args[0]).cloned(),
-            _ => constructed,
+        // `Box::new(x)`, `Rc::new(x)`: a pointer to a value of `x`'s type,
+        // when that is known.
+        let pointer = constructed
+            .as_deref()
+            .is_some_and(|t| matches!(t.rsplit("::").next(), Some("Box" | "Rc" | "Arc")));
+        let constructed = match pointer && args.len() == 1 {
+            true => self.nominal_of(args[0]).cloned().or(constructed),
+            false => constructed,
         };
         let call = self.push(Op::Call(callee, args), ty, span);
         if let Some(t) = constructed {
