@@ -1,6 +1,6 @@
 // The file's own types beside a glob import (`use bevy::prelude::*` is in
 // most Bevy files) and behind the pointers std is imported for: `c: &mut
-// Canvas` and `Arc::new(Layer::new())` call the file's methods, which
+// Canvas`, `Arc::new(Layer::new())` and `&Arc<Layer>` call the file's methods, which
 // take a signed position beside an unsigned size.
 use bevy::prelude::*;
 use std::sync::Arc;
@@ -33,5 +33,9 @@ impl Layer {
 pub fn glow(c: &mut Canvas, cx: f32, spread: f32) {
     c.fill((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
     let layer = Arc::new(Layer::new());
+    layer.blit((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
+}
+
+pub fn shared(layer: &Arc<Layer>, cx: f32, spread: f32) {
     layer.blit((cx - spread) as i32, 0, 4, 4); //~ truncating-coordinate-cast
 }

@@ -221,10 +221,11 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
 
 /// A type named by another crate's path (`ext::Sink`; not `crate::`,
 /// `self::`, `super::`), a std container or a slice: no type of the file.
+/// (A `Box`, `Rc` or `Arc` calls the methods of what it points to.)
 fn is_foreign_type(base: &str) -> bool {
     const STD: &[&str] = &[
         "Vec", "VecDeque", "HashMap", "HashSet", "BTreeMap", "BTreeSet", "String", "str", "Option",
-        "Result", "Rc", "Arc", "RefCell", "Cell",
+        "Result", "RefCell", "Cell",
     ];
     let mut segments = base.split("::");
     let first = segments.next().unwrap_or("");
@@ -240,9 +241,9 @@ pub const STATIC: &str = "static ";
 /// each is a permutation table: its initializer is a literal array of the
 /// integers `0..n` (n at least 16) in shuffled order (neighbouring
 /// entries at least n / 4 apart on average: no ramp, rotated ramp, bell
-/// or pair swap of them), or one such run written twice. A table of data (a palette, a profile, a tile map with repeated
-/// entries, a lookup ramp) is none: what it maps a cell to still depends
-/// on where the cell lies.
+/// or pair swap of them), or one such run written twice. A table of data
+/// (a palette, a profile, a tile map with repeated entries, a lookup ramp)
+/// is none: what it maps a cell to still depends on where the cell lies.
 pub fn tables(file: &syn::File) -> Vec<(String, bool)> {
     file.items
         .iter()
