@@ -219,9 +219,19 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
     uses
 }
 
+/// A type whose methods are those of the one value it wraps (`Box<T>`,
+/// `Arc<T>`, bevy's `Res<T>`, `Option<T>` once unwrapped): its annotation
+/// and its `new(x)` have the wrapped value's type.
+fn is_wrapper(name: &str) -> bool {
+    matches!(
+        name,
+        "Res" | "ResMut" | "Mut" | "Ref" | "RefMut" | "Box" | "Rc" | "Arc" | "Option"
+    )
+}
+
 /// A type named by another crate's path (`ext::Sink`; not `crate::`,
 /// `self::`, `super::`), a std container or a slice: no type of the file.
-/// (A `Box`, `Rc` or `Arc` calls the methods of what it points to.)
+/// A wrapper ([`is_wrapper`]) is none: it calls what it wraps.
 fn is_foreign_type(base: &str) -> bool {
     const STD: &[&str] = &[
         "Vec", "VecDeque", "HashMap", "HashSet", "BTreeMap", "BTreeSet", "String", "str", "Option",
@@ -684,8 +694,7 @@ impl Lowerer<'_> {
                 };
                 let inner = arg.and_then(|a| self.type_path(a));
                 match last.ident.to_string().as_str() {
-                    "Res" | "ResMut" | "Mut" | "Ref" | "RefMut" | "Box" | "Rc" | "Arc"
-                    | "Option" => inner,
+                    name if is_wrapper(name) => inner,
                     _ => {
                         let path = self.resolve_type(&p.path);
                         Some(match inner {
@@ -1510,11 +1519,11 @@ impl Lowerer<'_> {
             }
             _ => None,
         };
-        // `Box::new(x)`, `Rc::new(x)`: a pointer to a value of `x`'s type,
+        // `Box::new(x)`, `Rc::new(x)`: a wrapper of a value of `x`'s type,
         // when that is known.
         let pointer = constructed
             .as_deref()
-            .is_some_and(|t| matches!(t.rsplit("::").next(), Some("Box" | "Rc" | "Arc")));
+            .is_some_and(|t| t.rsplit("::").next().is_some_and(is_wrapper));
         let constructed = match pointer && args.len() == 1 {
             true => self.nominal_of(args[0]).cloned().or(constructed),
             false => constructed,
