@@ -60,8 +60,11 @@ fn cases() -> Vec<Case> {
         files.sort();
         for path in files {
             let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            let Some(language) = Language::from_path(&path) else {
-                continue;
+            let language = match Language::from_path(&path) {
+                Some(l) => l,
+                // A folder is a crate: its files are linted together.
+                None if path.is_dir() => Language::Rust,
+                None => continue,
             };
             if name.contains(".fixed.") {
                 continue;
@@ -105,15 +108,87 @@ fn fixed_path(path: &Path) -> PathBuf {
 
 /// Checks one case; returns its failures.
 fn check_case(case: &Case, bless: bool) -> Vec<String> {
+    if case.path.is_dir() {
+        return check_crate_case(case, bless);
+    }
     let text = std::fs::read_to_string(&case.path).unwrap();
     let source = SourceFile::new(&case.path, case.language, text.clone());
     let filter = RuleFilter::default();
     let report = halfpixel::lint(&source, &filter);
+    let mut failures = compare(&text, &source, &report);
+    if case.bad {
+        if annotations(&text).iter().all(|(_, r)| r != &case.rule) {
+            failures.push(format!(
+                "Corpus: a bad file of {} has no `//~ {}` line",
+                case.rule, case.rule
+            ));
+        }
+        failures.extend(check_fix(case, &source, &report));
+        failures.extend(check_snapshot(case, &[(source, report)], bless));
+    }
+    if bless {
+        bless_fixed(case, &source_of(case));
+    }
+    failures
+}
+
+fn source_of(case: &Case) -> SourceFile {
+    let text = std::fs::read_to_string(&case.path).unwrap();
+    SourceFile::new(&case.path, case.language, text)
+}
+
+/// A crate case, a folder of Rust files linted together as `halfpixel
+/// check <folder>` does: each file's annotations, and for a bad case one
+/// snapshot of the files' output.
+fn check_crate_case(case: &Case, bless: bool) -> Vec<String> {
+    let opts = halfpixel::driver::CheckOptions::default();
+    let run = halfpixel::driver::check_paths(std::slice::from_ref(&case.path), &opts)
+        .expect("the case's folder is linted");
+    let mut failures = Vec::new();
+    let mut annotated = false;
+    let mut shown = Vec::new();
+    let mut files: Vec<_> = run.files.iter().collect();
+    files.sort_by(|a, b| a.path.cmp(&b.path));
+    for f in files {
+        let name = f.path.strip_prefix(&case.path).unwrap_or(&f.path).display();
+        let report = match &f.outcome {
+            halfpixel::driver::Outcome::Linted { report, .. } => report,
+            halfpixel::driver::Outcome::Failed(e) => {
+                failures.push(format!("{name}: could not lint: {}", e.message));
+                continue;
+            }
+        };
+        let text = std::fs::read_to_string(&f.path).unwrap();
+        annotated |= annotations(&text).iter().any(|(_, r)| r == &case.rule);
+        let source = SourceFile::new(&f.path, Language::Rust, text.clone());
+        failures.extend(
+            compare(&text, &source, report)
+                .into_iter()
+                .map(|m| format!("{name}: {m}")),
+        );
+        if !report.diagnostics.is_empty() {
+            shown.push((source, report.clone()));
+        }
+    }
+    if case.bad {
+        if !annotated {
+            failures.push(format!(
+                "Corpus: a bad crate of {} has no `//~ {}` line",
+                case.rule, case.rule
+            ));
+        }
+        failures.extend(check_snapshot(case, &shown, bless));
+    }
+    failures
+}
+
+/// The differences between a file's `//~` annotations and its report.
+fn compare(text: &str, source: &SourceFile, report: &FileReport) -> Vec<String> {
     let mut failures = Vec::new();
     for p in &report.problems {
         failures.push(format!("Problem: {}", p.message));
     }
-    let expected = annotations(&text);
+    let expected = annotations(text);
     let reported: BTreeSet<(usize, String)> = report
         .diagnostics
         .iter()
@@ -155,19 +230,6 @@ fn check_case(case: &Case, bless: bool) -> Vec<String> {
                 d.message
             ));
         }
-    }
-    if case.bad {
-        if expected.iter().all(|(_, r)| r != &case.rule) {
-            failures.push(format!(
-                "Corpus: a bad file of {} has no `//~ {}` line",
-                case.rule, case.rule
-            ));
-        }
-        failures.extend(check_fix(case, &source, &report));
-        failures.extend(check_snapshot(case, &source, &report, bless));
-    }
-    if bless {
-        bless_fixed(case, &source);
     }
     failures
 }
@@ -222,14 +284,21 @@ fn snapshot_path(path: &Path) -> PathBuf {
 }
 
 /// What `halfpixel check --format human --color never` prints for the case
-/// alone, the file named by its path under the repository root.
-fn rendered_human(case: &Case, source: &SourceFile, report: &FileReport) -> String {
-    let mut shown = source.clone();
-    shown.path = PathBuf::from(relative(&case.path));
-    let files = [FileOutput {
-        source: &shown,
-        report,
-    }];
+/// alone, the files named by their paths under the repository root.
+fn rendered_human(files: &[(SourceFile, FileReport)]) -> String {
+    let shown: Vec<SourceFile> = files
+        .iter()
+        .map(|(source, _)| {
+            let mut shown = source.clone();
+            shown.path = PathBuf::from(relative(&source.path));
+            shown
+        })
+        .collect();
+    let files: Vec<FileOutput> = shown
+        .iter()
+        .zip(files)
+        .map(|(source, (_, report))| FileOutput { source, report })
+        .collect();
     let mut out = Vec::new();
     emit::emit(Format::Human, &files, ColorChoice::Never, &mut out).unwrap();
     String::from_utf8(out).expect("human output is UTF-8")
@@ -237,13 +306,8 @@ fn rendered_human(case: &Case, source: &SourceFile, report: &FileReport) -> Stri
 
 /// Compares the rendered human output with the case's `.stderr` snapshot,
 /// or (re)writes the snapshot when blessing.
-fn check_snapshot(
-    case: &Case,
-    source: &SourceFile,
-    report: &FileReport,
-    bless: bool,
-) -> Vec<String> {
-    let actual = rendered_human(case, source, report);
+fn check_snapshot(case: &Case, files: &[(SourceFile, FileReport)], bless: bool) -> Vec<String> {
+    let actual = rendered_human(files);
     let path = snapshot_path(&case.path);
     let shown = relative(&path);
     let expected = std::fs::read_to_string(&path).ok();
@@ -384,7 +448,14 @@ fn bless_fixed(case: &Case, source: &SourceFile) {
 fn coverage(cases: &[Case]) -> BTreeMap<(String, &'static str), (usize, usize)> {
     let mut out: BTreeMap<(String, &'static str), (usize, usize)> = BTreeMap::new();
     for case in cases {
-        let text = std::fs::read_to_string(&case.path).unwrap();
+        let text = match case.path.is_dir() {
+            true => std::fs::read_dir(&case.path)
+                .unwrap()
+                .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap_or_default())
+                .collect::<Vec<_>>()
+                .join("\n"),
+            false => std::fs::read_to_string(&case.path).unwrap(),
+        };
         let entry = out
             .entry((case.rule.clone(), case.language.name()))
             .or_default();

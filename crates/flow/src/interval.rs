@@ -375,7 +375,17 @@ impl Pass<'_> {
                     .collect();
                 Interval::join(&items)
             }
-            Op::Field(base, name) => self.field(*base, name, b),
+            Op::Field(base, name) => match self.f.negative_elsewhere(v) {
+                Some(why) => Interval::new(
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    Some(Evidence {
+                        span: self.span(v),
+                        message: why.to_string(),
+                    }),
+                ),
+                None => self.field(*base, name, b),
+            },
             Op::Construct(parts) => {
                 let items: Vec<Interval> = parts.iter().map(|p| self.get(*p, b)).collect();
                 Interval::join(&items)

@@ -382,6 +382,15 @@ pub struct Function {
     /// in shuffled order, or one such run written twice (Perlin's
     /// doubled table). What such a table maps a subscript to is a hash.
     pub permutations: Vec<ValueId>,
+    /// Reads of a struct field that a function of another part of the
+    /// crate (or of this file, as the crate's summary saw it) writes with
+    /// a value that can be negative, sorted, with that write said in words
+    /// (a `{text}` in it is the read's text).
+    pub negative_elsewhere: Vec<(ValueId, String)>,
+    /// A method of another file of the crate: where it is declared
+    /// (`src/render.rs:13`). Only its signature is known: the body is
+    /// empty, and its parameters' spans are no place in this file.
+    pub declared_in: Option<String>,
 }
 
 impl Function {
@@ -394,6 +403,15 @@ impl Function {
             .binary_search_by_key(&v, |(c, _)| *c)
             .ok()
             .map(|i| self.method_targets[i].1)
+    }
+
+    /// Why another function of the crate says the field read `v` can be
+    /// negative ([`Function::negative_elsewhere`]).
+    pub fn negative_elsewhere(&self, v: ValueId) -> Option<&str> {
+        self.negative_elsewhere
+            .binary_search_by_key(&v, |(r, _)| *r)
+            .ok()
+            .map(|i| self.negative_elsewhere[i].1.as_str())
     }
 
     /// `v` reads a permutation table (see [`Function::permutations`]).

@@ -36,6 +36,8 @@ impl Builder {
                 parent: None,
                 method_targets: Vec::new(),
                 permutations: Vec::new(),
+                negative_elsewhere: Vec::new(),
+                declared_in: None,
             },
             current: HashMap::default(),
             sealed: Vec::new(),
@@ -64,6 +66,24 @@ impl Builder {
         if let Err(i) = self.f.permutations.binary_search(&v) {
             self.f.permutations.insert(i, v);
         }
+    }
+
+    /// The field read `v` can be negative by what another function of the
+    /// crate writes to the field ([`Function::negative_elsewhere`]).
+    pub fn negative_elsewhere(&mut self, v: ValueId, why: String) {
+        if let Err(i) = self
+            .f
+            .negative_elsewhere
+            .binary_search_by_key(&v, |(r, _)| *r)
+        {
+            self.f.negative_elsewhere.insert(i, (v, why));
+        }
+    }
+
+    /// The function is a method of another file, declared at `at`
+    /// ([`Function::declared_in`]).
+    pub fn declared_in(&mut self, at: String) {
+        self.f.declared_in = Some(at);
     }
 
     pub fn set_parent(&mut self, parent: FunctionId) {

@@ -18,6 +18,7 @@
 //!   For tests, the environment variable `HALFPIXEL_INTERNAL_TEST_PANIC`
 //!   set to a file name makes the driver panic on files of that name.
 
+use crate::frontend::rust_crate::{CrateScope, FileSummary};
 use std::cell::{Cell, RefCell};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
@@ -596,21 +597,55 @@ pub fn check_files(
     let panic_on = std::env::var_os(TEST_PANIC_ENV);
     let editions = crate::manifest::Editions::new(opts.edition);
     let in_flight: Mutex<HashMap<usize, (Instant, bool)>> = Mutex::new(HashMap::new());
+    let one = |i: usize, opts: &CheckOptions, krate: crate::InCrate| {
+        if opts.slow_file_warning.is_some() {
+            lock(&in_flight).insert(i, (Instant::now(), false));
+        }
+        let r = check_file(
+            &files[i],
+            opts,
+            shaders,
+            &editions,
+            panic_on.as_deref(),
+            krate,
+        );
+        if opts.slow_file_warning.is_some() {
+            lock(&in_flight).remove(&i);
+        }
+        r
+    };
+    // With fixes, Rust files are first only linted, for their crate's
+    // summary, and fixed in the second pass, in their crate.
+    let lint_only = CheckOptions {
+        fix: FixMode::Off,
+        ..opts.clone()
+    };
+    let first_opts = |f: &FoundFile| match (opts.fix, f.language) {
+        (FixMode::Off, _) | (_, Language::Wgsl) => opts,
+        _ => &lint_only,
+    };
     let work = || {
-        files
-            .par_iter()
-            .enumerate()
-            .map(|(i, f)| {
-                if opts.slow_file_warning.is_some() {
-                    lock(&in_flight).insert(i, (Instant::now(), false));
-                }
-                let r = check_file(f, opts, shaders, &editions, panic_on.as_deref());
-                if opts.slow_file_warning.is_some() {
-                    lock(&in_flight).remove(&i);
-                }
-                r
-            })
-            .collect()
+        let first: Vec<(FileResult, Option<FileSummary>)> = (0..files.len())
+            .into_par_iter()
+            .map(|i| one(i, first_opts(&files[i]), None))
+            .collect();
+        let mut results = Vec::with_capacity(files.len());
+        let mut summaries = Vec::with_capacity(files.len());
+        for (r, s) in first {
+            results.push(r);
+            summaries.push(s);
+        }
+        // The second pass: the files their crate's other files tell
+        // something (all Rust files, with fixes), linted in their crate.
+        let again = in_crates(files, summaries, &editions, opts.fix != FixMode::Off);
+        let redone: Vec<(usize, FileResult)> = again
+            .into_par_iter()
+            .map(|(i, krate)| (i, one(i, opts, krate).0))
+            .collect();
+        for (i, r) in redone {
+            results[i] = r;
+        }
+        results
     };
     // The watcher wakes every 200 ms, and at once when the work is done
     // (the sender is dropped), so a short run does not wait for it.
@@ -648,6 +683,56 @@ pub fn check_files(
     })
 }
 
+/// The files to lint again in their crates, each with its crate's summary
+/// and its index there: those the summary tells something
+/// ([`CrateScope::informs`]), and with `all`, every Rust file.
+fn in_crates(
+    files: &[FoundFile],
+    summaries: Vec<Option<FileSummary>>,
+    editions: &crate::manifest::Editions,
+    all: bool,
+) -> Vec<(usize, crate::InCrate)> {
+    let mut crates: HashMap<Option<PathBuf>, Vec<(usize, FileSummary)>> = HashMap::new();
+    let mut again = Vec::new();
+    for (i, s) in summaries.into_iter().enumerate() {
+        match s {
+            Some(s) => crates
+                .entry(editions.package_of(&files[i].path))
+                .or_default()
+                .push((i, s)),
+            None if all && files[i].language == Language::Rust => again.push((i, None)),
+            None => {}
+        }
+    }
+    for (package, members) in crates {
+        if members.len() < 2 {
+            again.extend(all.then(|| (members[0].0, None)));
+            continue;
+        }
+        let path = |i: usize| {
+            let p = &files[i].path;
+            let absolute = std::fs::canonicalize(p).unwrap_or_else(|_| p.clone());
+            match package
+                .as_deref()
+                .and_then(|d| absolute.strip_prefix(d).ok())
+            {
+                Some(rel) => rel.display().to_string(),
+                None => crate::emit::display_path(p),
+            }
+        };
+        let named: Vec<(String, FileSummary)> =
+            members.iter().map(|(i, s)| (path(*i), s.clone())).collect();
+        let scope = std::sync::Arc::new(CrateScope::new(named));
+        for (k, (i, s)) in members.iter().enumerate() {
+            if all || scope.informs(k, s) {
+                again.push((*i, Some((scope.clone(), k))));
+            }
+        }
+    }
+    again.sort_by_key(|(i, _)| *i);
+    again
+}
+
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
@@ -658,6 +743,22 @@ fn check_file(
     shaders: &ShaderLibrary,
     editions: &crate::manifest::Editions,
     panic_on: Option<&std::ffi::OsStr>,
+    krate: crate::InCrate,
+) -> (FileResult, Option<FileSummary>) {
+    let mut summary = None;
+    let result = check_file_into(f, opts, shaders, editions, panic_on, krate, &mut summary);
+    (result, summary)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn check_file_into(
+    f: &FoundFile,
+    opts: &CheckOptions,
+    shaders: &ShaderLibrary,
+    editions: &crate::manifest::Editions,
+    panic_on: Option<&std::ffi::OsStr>,
+    krate: crate::InCrate,
+    summary: &mut Option<FileSummary>,
 ) -> FileResult {
     let result = |outcome| FileResult {
         path: f.path.clone(),
@@ -696,7 +797,14 @@ fn check_file(
         if test_panic {
             panic!("test panic requested by {TEST_PANIC_ENV}");
         }
-        lint_or_fix(&source, opts, &opts.filter_for(&f.path), shaders)
+        lint_or_fix(
+            &source,
+            opts,
+            &opts.filter_for(&f.path),
+            shaders,
+            krate,
+            summary,
+        )
     });
     match linted {
         Ok((mut report, fixed_text, fixes, diff, fix_error)) => {
@@ -746,26 +854,27 @@ fn lint_or_fix(
     opts: &CheckOptions,
     filter: &RuleFilter,
     shaders: &ShaderLibrary,
+    krate: crate::InCrate,
+    summary: &mut Option<FileSummary>,
 ) -> Linted {
     if let Some(report) = nesting_guard(source) {
         return (report, None, 0, None, None);
     }
     let out = match opts.fix {
-        FixMode::Off => (
-            crate::lint_with(source, filter, shaders),
-            None,
-            0,
-            None,
-            None,
-        ),
+        FixMode::Off => {
+            let (report, s) = crate::lint_in(source, filter, shaders, krate);
+            *summary = s;
+            (report, None, 0, None, None)
+        }
         FixMode::Write | FixMode::Diff => {
-            let outcome = fix::fix_source_in(
+            let outcome = fix::fix_source_in_crate(
                 source,
                 filter,
                 &FixOptions {
                     unsafe_fixes: opts.unsafe_fixes,
                 },
                 shaders,
+                krate.clone(),
             );
             let mut fix_error = outcome
                 .error
@@ -796,7 +905,7 @@ fn lint_or_fix(
             let report = if fixed_text.is_some() || !changed {
                 outcome.report
             } else {
-                crate::lint_with(source, filter, shaders)
+                crate::lint_in(source, filter, shaders, krate).0
             };
             (report, fixed_text, fixes, diff, fix_error)
         }

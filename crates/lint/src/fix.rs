@@ -396,10 +396,22 @@ pub fn fix_source_in(
     opts: &FixOptions,
     shaders: &ShaderLibrary,
 ) -> FixOutcome {
+    fix_source_in_crate(source, filter, opts, shaders, None)
+}
+
+/// [`fix_source_in`], for a Rust file linted as part of a crate
+/// ([`crate::lint_in`]).
+pub fn fix_source_in_crate(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    opts: &FixOptions,
+    shaders: &ShaderLibrary,
+    krate: crate::InCrate,
+) -> FixOutcome {
     fix_loop(
         source,
         opts,
-        |s| crate::lint_with(s, filter, shaders),
+        |s| crate::lint_in(s, filter, shaders, krate.clone()).0,
         shaders,
     )
 }

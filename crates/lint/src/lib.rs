@@ -125,9 +125,128 @@ pub fn lint_with(
     filter: &RuleFilter,
     shaders: &frontend::wgsl::ShaderLibrary,
 ) -> FileReport {
-    let lowered = lower(source, shaders);
-    let diagnostics = diagnose(source, filter, &lowered.embedded, &lowered.flow);
-    report(source, filter, diagnostics, lowered)
+    lint_in(source, filter, shaders, None).0
+}
+
+/// The crate a Rust file is linted in: the crate's summary and the file's
+/// index in it (see [`frontend::rust_crate`]).
+pub type InCrate = Option<(std::sync::Arc<frontend::rust_crate::CrateScope>, usize)>;
+
+/// [`lint_with`], for a Rust file as part of the crate `krate` when given
+/// (what other files declare and write informs its calls and field
+/// reads), and the file's part of its crate's summary (`None` for a
+/// shader or a file that did not parse).
+pub fn lint_in(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    shaders: &frontend::wgsl::ShaderLibrary,
+    krate: InCrate,
+) -> (FileReport, Option<frontend::rust_crate::FileSummary>) {
+    let lowered = match source.language {
+        Language::Rust => frontend::rust::lower_in(source, shaders, krate),
+        Language::Wgsl => lower(source, shaders),
+    };
+    let facts = halfpixel_flow::analysis::analyze(&lowered.flow);
+    let diagnostics = diagnose_with(source, filter, &lowered.embedded, &lowered.flow, &facts);
+    let summary = crate_summary(source, &lowered, &facts);
+    (report(source, filter, diagnostics, lowered), summary)
+}
+
+/// The file's part of its crate's summary: its declarations, and the
+/// struct fields it writes with a value the analysis says can be negative.
+fn crate_summary(
+    source: &SourceFile,
+    lowered: &frontend::Lowered,
+    facts: &halfpixel_flow::analysis::ModuleFacts,
+) -> Option<frontend::rust_crate::FileSummary> {
+    let (declarations, used) = lowered.krate.as_ref()?;
+    let mut negative_fields = Vec::new();
+    for w in &used.writes {
+        let (Some(f), Some(ff)) = (
+            lowered.flow.functions.get(w.function),
+            facts.functions.get(w.function),
+        ) else {
+            continue;
+        };
+        let value = &f.values[w.value];
+        if value.span.start >= value.span.end {
+            continue;
+        }
+        let interval = ff.interval_at(w.value, value.block);
+        let Some(e) = interval
+            .negative()
+            .filter(|e| !halfpixel_flow::interval::from_parameter(e))
+        else {
+            continue;
+        };
+        let text = |s: halfpixel_flow::ir::Span| source.text.get(s.start..s.end).unwrap_or("");
+        let why = rules::flow::fill_texts(&e.message, source).replace("{text}", text(e.span));
+        let line = source.line_col(value.span.start).line;
+        let written = text(value.span);
+        let what = match written == text(e.span) {
+            true => why,
+            false => format!("`{written}`, and {why}"),
+        };
+        negative_fields.push(frontend::rust_crate::NegativeField {
+            strukt: w.strukt.clone(),
+            field: w.field.clone(),
+            line,
+            why: format!("sets `{}::{}` to {what}", w.strukt, w.field),
+        });
+    }
+    let (calls, reads) = truncated_uses(&lowered.flow);
+    Some(frontend::rust_crate::FileSummary {
+        declarations: declarations.clone(),
+        negative_fields,
+        calls,
+        reads,
+    })
+}
+
+/// What the crate's summary could tell about the file's conversions to a
+/// signed integer (a pixel position truncated): the methods they are
+/// passed to, and the named fields they are computed from.
+fn truncated_uses(flow: &halfpixel_flow::ir::Module) -> (Vec<String>, Vec<String>) {
+    use halfpixel_flow::ir::{Callee, Op, Scalar};
+    let (mut calls, mut reads) = (Vec::new(), Vec::new());
+    for f in &flow.functions {
+        let truncated = |v: usize| {
+            let v = halfpixel_flow::analysis::strip_use(f, v);
+            matches!(f.values[v].op, Op::Cast(_))
+                && f.values[v].ty.scalar == (Scalar::Int { signed: true })
+        };
+        let mut stack = Vec::new();
+        for (v, value) in f.values.iter().enumerate() {
+            match &value.op {
+                Op::Call(Callee::Method(m), args) if args.iter().any(|a| truncated(*a)) => {
+                    calls.push(m.clone())
+                }
+                Op::Cast(x) if truncated(v) => stack.push((*x, 0)),
+                _ => {}
+            }
+        }
+        let mut seen = std::collections::HashSet::new();
+        while let Some((v, depth)) = stack.pop() {
+            if depth > 8 || !seen.insert(v) {
+                continue;
+            }
+            if let Op::Field(_, name) = &f.values[v].op {
+                reads.push(name.clone());
+                continue;
+            }
+            if matches!(
+                f.values[v].op,
+                Op::Use(_) | Op::Binary(..) | Op::Unary(..) | Op::Phi(_) | Op::Call(..)
+            ) {
+                stack.extend(f.values[v].op.operands().map(|o| (o, depth + 1)));
+            }
+        }
+    }
+    calls.sort();
+    calls.dedup();
+    reads.sort();
+    reads.dedup();
+    (calls, reads)
 }
 
 /// The findings of the enabled rules on `flow` (a file's, or functions of
@@ -142,12 +261,23 @@ pub(crate) fn diagnose(
     flow: &halfpixel_flow::ir::Module,
 ) -> Vec<Diagnostic> {
     let facts = halfpixel_flow::analysis::analyze(flow);
+    diagnose_with(source, filter, embedded, flow, &facts)
+}
+
+/// [`diagnose`], with the module's facts already analysed.
+fn diagnose_with(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    embedded: &[source::Span],
+    flow: &halfpixel_flow::ir::Module,
+    facts: &halfpixel_flow::analysis::ModuleFacts,
+) -> Vec<Diagnostic> {
     let ctx = rules::Context {
         source,
         embedded,
         names: &filter.names,
         flow,
-        facts: &facts,
+        facts,
     };
     let mut diagnostics = Vec::new();
     for rule in rules::all() {

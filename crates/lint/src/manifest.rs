@@ -21,6 +21,7 @@ use crate::source::Edition;
 pub struct Editions {
     fixed: Option<Edition>,
     cache: Mutex<HashMap<PathBuf, Option<Edition>>>,
+    packages: Mutex<HashMap<PathBuf, Option<PathBuf>>>,
 }
 
 impl Editions {
@@ -28,7 +29,41 @@ impl Editions {
         Editions {
             fixed,
             cache: Mutex::default(),
+            packages: Mutex::default(),
         }
+    }
+
+    /// The folder of the package (the nearest `Cargo.toml` with a
+    /// `[package]`) the file at `path` belongs to: its crate, for the
+    /// crate-wide summary.
+    pub fn package_of(&self, path: &Path) -> Option<PathBuf> {
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+        self.package_dir(&absolute)
+    }
+
+    fn package_dir(&self, dir: &Path) -> Option<PathBuf> {
+        let cached = self
+            .packages
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get(dir)
+            .cloned();
+        if let Some(p) = cached {
+            return p;
+        }
+        let p = match read(&dir.join("Cargo.toml")) {
+            Some(manifest) if manifest.get("package").is_some() => Some(dir.to_path_buf()),
+            _ => dir.parent().and_then(|p| self.package_dir(p)),
+        };
+        self.packages
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(dir.to_path_buf(), p.clone());
+        p
     }
 
     /// The edition of the Rust file at `path`.

@@ -683,7 +683,17 @@ impl Q<'_> {
                 if args.len() != callee.params.len() {
                     return None;
                 }
-                rectangle_position(&callee.params, at, &callee.name).map(|e| (u, v, Some(e)))
+                let mut e = rectangle_position(&callee.params, at, &callee.name)?;
+                // A method of another file: the label goes on the call.
+                if let Some(declared) = &callee.declared_in {
+                    e.span = self.f.values[u].span;
+                    e.message = e.message.replacen(
+                        &format!("`{}`", callee.name),
+                        &format!("`{}` (declared at {declared})", callee.name),
+                        1,
+                    );
+                }
+                Some((u, v, Some(e)))
             }
             _ => None,
         })

@@ -4,6 +4,7 @@
 
 pub mod edition;
 pub mod rust;
+pub mod rust_crate;
 pub mod rust_ir;
 pub mod wgsl;
 
@@ -39,6 +40,9 @@ pub struct Lowered {
     /// appended), so that the same user text in the same context lowers
     /// the same way (`incremental.rs`). `None` otherwise.
     pub context: Option<String>,
+    /// A Rust file's declarations and what lowering found for its crate's
+    /// summary (`rust_crate`); `None` for a shader.
+    pub krate: Option<(rust_crate::Declarations, rust_ir::CrateUse)>,
 }
 
 /// How much of a file the front end could analyse.

@@ -17,6 +17,17 @@ pub fn lower(source: &SourceFile) -> Lowered {
 /// Lowers a `.rs` file; WGSL embedded in it resolves `#import`s against
 /// `shaders`.
 pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibrary) -> Lowered {
+    lower_in(source, shaders, None)
+}
+
+/// [`lower_with_library`], as file number `i` of the crate `krate` when
+/// given (`(krate, i)`): calls and field reads take what the crate's other
+/// files declare and write.
+pub fn lower_in(
+    source: &SourceFile,
+    shaders: &super::wgsl::ShaderLibrary,
+    krate: Option<(std::sync::Arc<super::rust_crate::CrateScope>, usize)>,
+) -> Lowered {
     let (offset, content) = strip_prelude(&source.text);
     let mut parsed = syn::parse_str::<syn::File>(content);
     // The text syn parsed: `content`, or its older-edition rewrite (same
@@ -62,12 +73,14 @@ pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibr
             if super::wants_statements(content) {
                 statements.visit_file(&file);
             }
+            let (flow, used) = super::rust_ir::lower_file_in(&file, &parsed_text, offset, krate);
             let mut lowered = Lowered {
                 problems: Vec::new(),
                 analysed: true,
                 statements: statements.spans,
                 depth,
-                flow: super::rust_ir::lower_file(&file, &parsed_text, offset),
+                flow,
+                krate: Some((super::rust_crate::declarations(&file), used)),
                 ..Default::default()
             };
             for (start, text) in embedded_wgsl(&file, &source.text, offset) {

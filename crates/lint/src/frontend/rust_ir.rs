@@ -13,6 +13,7 @@
 
 use halfpixel_flow::hash::HashMap;
 
+use super::rust_crate::{CrateScope, FieldWrite, Method};
 use halfpixel_flow::ir::{
     BinOp, Builtin, Callee, Module, Op, Param, Scalar, Span, Terminator, Ty, UnOp, ValueId,
 };
@@ -22,11 +23,25 @@ use syn::visit::Visit;
 
 /// Lowers a parsed file whose text starts `offset` bytes into the source.
 pub fn lower_file(file: &syn::File, text: &str, offset: usize) -> Module {
-    let scope = FileScope::new(use_entries(file), &fn_names(file))
+    lower_file_in(file, text, offset, None).0
+}
+
+/// [`lower_file`], as file number `file` of the crate `krate` when given,
+/// and what lowering found for the crate's summary.
+pub fn lower_file_in(
+    file: &syn::File,
+    text: &str,
+    offset: usize,
+    krate: Option<(std::sync::Arc<CrateScope>, usize)>,
+) -> (Module, CrateUse) {
+    let mut scope = FileScope::new(use_entries(file), &fn_names(file))
         .with_tables(tables(file).into_iter().filter_map(|(n, p)| p.then_some(n)));
+    if let Some((k, i)) = krate {
+        scope = scope.in_crate(k, i);
+    }
     let mut module = Module::default();
     lower_into(file, text, offset, &scope, &mut module);
-    module
+    (module, scope.take_crate_use())
 }
 
 /// The byte offsets of a parsed text's line and column positions, which
@@ -93,6 +108,19 @@ pub struct FileScope {
     permutations: std::collections::HashSet<String>,
     /// The names looked up among `fns`, in order.
     looked_up: std::cell::RefCell<Vec<String>>,
+    /// The crate the file is part of, and the file's index in it.
+    krate: Option<(std::sync::Arc<CrateScope>, usize)>,
+    /// What lowering found for the crate's summary and took from it.
+    crate_use: std::cell::RefCell<CrateUse>,
+}
+
+/// What lowering a file found for its crate's summary
+/// ([`super::rust_crate::FileSummary`]) and took from the crate.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CrateUse {
+    /// The methods of other files its calls call, in order of first call.
+    pub externals: Vec<(String, Method)>,
+    pub writes: Vec<FieldWrite>,
 }
 
 impl FileScope {
@@ -134,7 +162,43 @@ impl FileScope {
             methods,
             permutations: Default::default(),
             looked_up: Default::default(),
+            krate: None,
+            crate_use: Default::default(),
         }
+    }
+
+    /// The same scope, for file number `file` of the crate `krate`.
+    pub fn in_crate(mut self, krate: std::sync::Arc<CrateScope>, file: usize) -> Self {
+        self.krate = Some((krate, file));
+        self
+    }
+
+    /// What lowering found for the crate and took from it so far, emptied.
+    pub fn take_crate_use(&self) -> CrateUse {
+        std::mem::take(&mut self.crate_use.borrow_mut())
+    }
+
+    /// The method of another file of the crate a call of `name` on a
+    /// receiver of type `receiver` calls: its index among the file's
+    /// external methods ([`CrateUse::externals`]).
+    fn crate_method(&self, name: &str, receiver: Option<&str>) -> Option<usize> {
+        let (krate, file) = self.krate.as_ref()?;
+        let mut used = self.crate_use.borrow_mut();
+        let (path, m) = krate.method(*file, name, receiver)?;
+        let at = format!("{path}:{}", m.line);
+        if let Some(i) = used
+            .externals
+            .iter()
+            .position(|(p, e)| *p == at && e.name == m.name && e.owner == m.owner)
+        {
+            return Some(i);
+        }
+        used.externals.push((at, m.clone()));
+        Some(used.externals.len() - 1)
+    }
+
+    fn crate_scope(&self) -> Option<&CrateScope> {
+        self.krate.as_ref().map(|(k, _)| &**k)
     }
 
     /// The same scope, where the items named `permutations` are
@@ -168,6 +232,11 @@ impl FileScope {
     fn method(&self, name: &str) -> Option<usize> {
         self.looked_up.borrow_mut().push(format!(".{name}"));
         self.methods.get(name).copied().flatten()
+    }
+
+    /// A method of the file's `impl`s or trait declarations is named `name`.
+    fn declares_method(&self, name: &str) -> bool {
+        self.methods.contains_key(name)
     }
 
     fn local_fn(&self, name: &str) -> Option<usize> {
@@ -227,6 +296,16 @@ fn is_wrapper(name: &str) -> bool {
         name,
         "Res" | "ResMut" | "Mut" | "Ref" | "RefMut" | "Box" | "Rc" | "Arc" | "Option"
     )
+}
+
+/// A type of the crate (`crate::Name`, or a single name, generics
+/// dropped): its last segment; `None` for another crate's or std's.
+fn crate_type(t: &str) -> Option<&str> {
+    let base = t.split('<').next().unwrap_or(t).trim();
+    if is_foreign_type(base) {
+        return None;
+    }
+    base.rsplit("::").next()
 }
 
 /// A type named by another crate's path (`ext::Sink`; not `crate::`,
@@ -328,6 +407,8 @@ pub fn lower_into(
     let positions = Positions::new(text);
     let mut names = Collector::default();
     names.visit_file(file);
+    // Methods of other files of the crate follow the file's functions.
+    let externals = module.functions.len() + names.items.len();
     for Item {
         name,
         owner,
@@ -338,6 +419,8 @@ pub fn lower_into(
     {
         let mut l = Lowerer {
             b: Builder::new(name.clone(), positions.span(sig.span(), offset), None),
+            fid: module.functions.len(),
+            externals,
             offset,
             positions: &positions,
             scope,
@@ -389,6 +472,18 @@ pub fn lower_into(
         let end = l.block;
         l.b.terminate(end, Terminator::Return(result));
         module.functions.push(l.b.finish());
+    }
+    let used = scope.crate_use.borrow();
+    for (at, m) in used.externals.iter() {
+        let mut b = Builder::new(format!("{}::{}", m.owner, m.name), Span::default(), None);
+        b.declared_in(at.clone());
+        for p in &m.params {
+            let n = b.add_param(p.clone());
+            let v = b.push(0, Op::Param(n), p.ty, Span::default());
+            b.set_name(v, &p.name);
+        }
+        b.terminate(0, Terminator::Return(None));
+        module.functions.push(b.finish());
     }
 }
 
@@ -601,6 +696,10 @@ struct Loop {
 
 struct Lowerer<'a> {
     b: Builder,
+    /// The function's index in the module.
+    fid: usize,
+    /// The index of the first method of another file ([`CrateUse::externals`]).
+    externals: usize,
     offset: usize,
     /// Byte offsets of the parsed text's positions.
     positions: &'a Positions<'a>,
@@ -870,7 +969,55 @@ impl Lowerer<'_> {
         } else {
             halfpixel_flow::api::field_type(name)
         };
-        self.push(Op::Field(base, name.to_string()), ty, span)
+        let v = self.push(Op::Field(base, name.to_string()), ty, span);
+        if bt.width <= 1 && name.parse::<usize>().is_err() {
+            self.crate_field(base, name, v);
+        }
+        v
+    }
+
+    /// The field read `v` of `base.name` (a field of a struct of the
+    /// crate) can be negative by a write elsewhere in the crate.
+    fn crate_field(&mut self, base: ValueId, name: &str, v: ValueId) {
+        let Some(k) = self.scope.crate_scope() else {
+            return;
+        };
+        let strukt = match self.nominal_of(base) {
+            Some(t) => match crate_type(t) {
+                Some(t) => Some(t.to_string()),
+                None => return,
+            },
+            None => self.is_self(base).then(|| self.owner.clone()).flatten(),
+        };
+        let ty = k.field_type(strukt.as_deref(), name);
+        if let Some(why) = k.negative_field(strukt.as_deref(), name) {
+            let why = why.to_string();
+            self.b.negative_elsewhere(v, why);
+        }
+        if let Some(ty) = ty.filter(|t| t.scalar != Scalar::Unknown) {
+            if self.ty(v).scalar == Scalar::Unknown {
+                self.b.set_ty(v, ty);
+            }
+        }
+    }
+
+    /// `v` is the method's `self`.
+    fn is_self(&self, mut v: ValueId) -> bool {
+        for _ in 0..8 {
+            match &self.b.value(v).op {
+                Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => v = *x,
+                Op::Param(0) => {
+                    return self
+                        .b
+                        .function()
+                        .params
+                        .first()
+                        .is_some_and(|p| p.name == "self")
+                }
+                _ => return false,
+            }
+        }
+        false
     }
 
     fn block_expr(&mut self, block: &syn::Block) -> Option<ValueId> {
@@ -996,6 +1143,19 @@ impl Lowerer<'_> {
                 self.b.def(self.block, var, value)
             }
             None => {
+                // `self.field = value` in the struct's `impl`.
+                if let (syn::Expr::Field(fe), Some(owner)) = (target, &self.owner) {
+                    let is_self =
+                        matches!(&*fe.base, syn::Expr::Path(p) if p.path.is_ident("self"));
+                    if let (true, syn::Member::Named(field)) = (is_self, &fe.member) {
+                        self.scope.crate_use.borrow_mut().writes.push(FieldWrite {
+                            strukt: owner.clone(),
+                            field: field.to_string(),
+                            function: self.fid,
+                            value,
+                        });
+                    }
+                }
                 // A store through a field, index or pointer: its operands
                 // are still evaluated.
                 let t = self.expr(target);
@@ -1196,7 +1356,25 @@ impl Lowerer<'_> {
                 if let Some(rest) = &s.rest {
                     vs.push(self.expr(rest));
                 }
-                let ty = type_named(path.rsplit("::").next().unwrap_or(&path));
+                let strukt = path.rsplit("::").next().unwrap_or(&path);
+                let strukt = match strukt {
+                    "Self" => self.owner.clone().unwrap_or_default(),
+                    s => s.to_string(),
+                };
+                let ty = type_named(&strukt);
+                {
+                    let mut used = self.scope.crate_use.borrow_mut();
+                    for (field, value) in &fields {
+                        if field.parse::<usize>().is_err() {
+                            used.writes.push(FieldWrite {
+                                strukt: strukt.clone(),
+                                field: field.clone(),
+                                function: self.fid,
+                                value: *value,
+                            });
+                        }
+                    }
+                }
                 let v = self.push(Op::Construct(vs), ty, span);
                 self.aggregates.insert(v, fields);
                 v
@@ -1597,8 +1775,40 @@ impl Lowerer<'_> {
             .unwrap_or(name);
         // A library type's method is no function of the file.
         let target = target.filter(|_| !callee.contains("::"));
+        // A method no function of the file declares: another file's of
+        // the crate, when one alone has the name (for the receiver's
+        // type, when known), and what it returns.
+        let from_crate = !callee.contains("::")
+            && halfpixel_flow::api::method_effect(&callee).is_none()
+            && !self.scope.declares_method(&callee);
+        let receiver = recv_type.as_deref().and_then(crate_type);
+        let foreign = recv_type.is_some() && receiver.is_none();
+        let external = match from_crate && !foreign {
+            true => self.scope.crate_method(&callee, receiver),
+            false => None,
+        };
+        let returned = match (
+            from_crate && !foreign,
+            &result_type,
+            self.scope.crate_scope(),
+        ) {
+            // `iter.next()` of an iterator of the crate: what it yields.
+            (_, None, Some(k))
+                if callee == "next" && receiver.is_some_and(|r| k.item(r).is_some()) =>
+            {
+                receiver
+                    .and_then(|r| k.item(r))
+                    .map(|t| format!("crate::{t}"))
+            }
+            (true, None, Some(k)) => k
+                .returns(&callee, receiver)
+                .filter(|t| k.declares_type(t))
+                .map(|t| format!("crate::{t}")),
+            _ => None,
+        };
+        let target = target.or(external.map(|k| self.externals + k));
         let call = self.push(Op::Call(Callee::Method(callee), args), ty, span);
-        if let Some(t) = result_type {
+        if let Some(t) = result_type.or(returned) {
             self.nominal.insert(call, t);
         }
         if let Some(target) = target {
@@ -1752,6 +1962,18 @@ impl Lowerer<'_> {
         self.scoped(|l| {
             let ps = l.span(&f.pat);
             let item = l.push(Op::Next(iter), Ty::UNKNOWN, ps);
+            // What an iterator of the crate yields (`impl Iterator for
+            // LayoutRunIter { type Item = LayoutRun; }`).
+            let yields = l
+                .nominal_of(iter)
+                .and_then(|t| crate_type(t))
+                .and_then(|t| {
+                    let k = l.scope.crate_scope()?;
+                    Some(format!("crate::{}", k.item(t)?))
+                });
+            if let Some(t) = yields {
+                l.nominal.insert(item, t);
+            }
             l.bind_pat(&f.pat, item);
             l.block_expr(&f.body);
         });

@@ -468,7 +468,7 @@ fn bracket_depth_of_atom(text: &str) -> Option<i32> {
 /// `{operand:S:E}` → the same with its grouping parentheses;
 /// `{inner:S:E}` → the argument of the conversion there (`dims` of
 /// `vec2<f32>(dims)`).
-fn fill_texts(message: &str, source: &SourceFile) -> String {
+pub(crate) fn fill_texts(message: &str, source: &SourceFile) -> String {
     let mut out = String::new();
     let mut rest = message;
     while let Some(at) = rest.find('{') {

@@ -9,7 +9,7 @@ use crate::source::SourceFile;
 mod corner_aligned_extent;
 mod corner_centered_jitter;
 mod double_half_offset;
-mod flow;
+pub(crate) mod flow;
 mod index_as_position;
 mod integer_division_before_cast;
 mod missing_half_offset;

@@ -1,0 +1,21 @@
+use crate::layout::Layout;
+use crate::render::Renderer;
+
+pub fn draw_selection<R: Renderer>(layout: &Layout, renderer: &mut R, width: f32) {
+    for run in layout.runs() {
+        let top = run.top;
+        renderer.rectangle(
+            0,
+            top as i32, //~ truncating-coordinate-cast
+            width as u32,
+            run.height as u32,
+            0x3366ff,
+        );
+    }
+}
+
+pub fn draw_cursor<R: Renderer>(layout: &Layout, renderer: &mut R, x: f32) {
+    if let Some(run) = layout.runs().next() {
+        renderer.rectangle(x as i32, run.top as i32, 1, run.height as u32, 0); //~ truncating-coordinate-cast
+    }
+}

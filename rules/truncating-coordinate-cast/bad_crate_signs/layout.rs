@@ -1,0 +1,40 @@
+pub struct Run {
+    pub top: f32,
+    pub height: f32,
+}
+
+pub struct RunIter {
+    top: f32,
+    scroll: f32,
+    left: usize,
+}
+
+impl Iterator for RunIter {
+    type Item = Run;
+
+    fn next(&mut self) -> Option<Run> {
+        if self.left == 0 {
+            return None;
+        }
+        self.left -= 1;
+        // Scrolled: the first runs start above the top.
+        let top = self.top - self.scroll;
+        self.top += 20.0;
+        Some(Run { top, height: 20.0 })
+    }
+}
+
+pub struct Layout {
+    pub scroll: f32,
+    pub lines: usize,
+}
+
+impl Layout {
+    pub fn runs(&self) -> RunIter {
+        RunIter {
+            top: 0.0,
+            scroll: self.scroll,
+            left: self.lines,
+        }
+    }
+}

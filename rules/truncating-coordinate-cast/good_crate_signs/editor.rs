@@ -1,0 +1,29 @@
+use crate::layout::Layout;
+use crate::render::{Meter, Renderer};
+
+pub fn draw_selection<R: Renderer>(layout: &Layout, renderer: &mut R, width: f32) {
+    // Runs are never above the top: truncation and flooring agree.
+    for run in layout.runs() {
+        renderer.rectangle(0, run.top as i32, width as u32, run.height as u32, 0);
+    }
+}
+
+pub fn draw_meter(meter: &mut Meter, x: f32, y: f32) {
+    // Another file's method, but of unsigned positions.
+    meter.bar(x as u32, y as u32, 4, 4);
+}
+
+pub fn draw_other<R: Renderer>(renderer: &mut R, item: &Item) {
+    // `top` of a value of unknown type: `Run` and `Glyph` both have one.
+    renderer.rectangle(0, item.top as i32, 1, 1, 0);
+}
+
+pub struct Item {
+    pub top: f32,
+}
+
+pub fn draw_foreign(canvas: &mut skia::Canvas, layout: &Layout) {
+    // Another crate's `rectangle`, whatever this crate declares.
+    let shifted = layout.shifted(3.0, 1.0);
+    canvas.rectangle(shifted.left as i32, 0, 1, 1, 0);
+}

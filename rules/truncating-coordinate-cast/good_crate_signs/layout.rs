@@ -1,0 +1,58 @@
+pub struct Run {
+    pub top: f32,
+    pub height: f32,
+}
+
+pub struct Glyph {
+    pub left: f32,
+    pub top: f32,
+}
+
+pub struct Shifted {
+    pub left: f32,
+}
+
+pub struct RunIter {
+    top: f32,
+    left: usize,
+}
+
+impl Iterator for RunIter {
+    type Item = Run;
+
+    fn next(&mut self) -> Option<Run> {
+        if self.left == 0 {
+            return None;
+        }
+        self.left -= 1;
+        // Laid out from the top down: never above it.
+        let top = self.top;
+        self.top += 20.0;
+        Some(Run { top, height: 20.0 })
+    }
+}
+
+pub struct Layout {
+    pub lines: usize,
+}
+
+impl Layout {
+    pub fn runs(&self) -> RunIter {
+        RunIter {
+            top: 0.0,
+            left: self.lines,
+        }
+    }
+
+    pub fn glyph(&self, pen: f32, bearing: f32) -> Glyph {
+        // A glyph's top can be above the line; `Run` has a `top` too.
+        Glyph {
+            left: pen,
+            top: pen - bearing,
+        }
+    }
+
+    pub fn shifted(&self, x: f32, dx: f32) -> Shifted {
+        Shifted { left: x - dx }
+    }
+}
