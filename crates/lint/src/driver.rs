@@ -627,7 +627,7 @@ pub fn check_files(
     let work = || {
         let first: Vec<(FileResult, Option<FileSummary>)> = (0..files.len())
             .into_par_iter()
-            .map(|i| one(i, first_opts(&files[i]), None))
+            .map(|i| one(i, first_opts(&files[i]), crate::InCrate::Summarized))
             .collect();
         let mut results = Vec::with_capacity(files.len());
         let mut summaries = Vec::with_capacity(files.len());
@@ -692,40 +692,41 @@ fn in_crates(
     editions: &crate::manifest::Editions,
     all: bool,
 ) -> Vec<(usize, crate::InCrate)> {
-    let mut crates: HashMap<Option<PathBuf>, Vec<(usize, FileSummary)>> = HashMap::new();
+    type Member = (usize, String, FileSummary);
+    let mut crates: HashMap<Option<PathBuf>, Vec<Member>> = HashMap::new();
     let mut again = Vec::new();
     for (i, s) in summaries.into_iter().enumerate() {
         match s {
-            Some(s) => crates
-                .entry(editions.package_of(&files[i].path))
-                .or_default()
-                .push((i, s)),
-            None if all && files[i].language == Language::Rust => again.push((i, None)),
+            Some(s) => {
+                let path = &files[i].path;
+                let (package, folder) = editions.package_and_folder(path);
+                // As messages name it: from the package's folder.
+                let shown = match (package.as_deref(), path.file_name()) {
+                    (Some(p), Some(name)) => match folder.strip_prefix(p) {
+                        Ok(rel) => rel.join(name).display().to_string(),
+                        Err(_) => crate::emit::display_path(path),
+                    },
+                    _ => crate::emit::display_path(path),
+                };
+                crates.entry(package).or_default().push((i, shown, s))
+            }
+            None if all && files[i].language == Language::Rust => {
+                again.push((i, crate::InCrate::Alone))
+            }
             None => {}
         }
     }
-    for (package, members) in crates {
+    for members in crates.into_values() {
         if members.len() < 2 {
-            again.extend(all.then(|| (members[0].0, None)));
+            again.extend(all.then(|| (members[0].0, crate::InCrate::Alone)));
             continue;
         }
-        let path = |i: usize| {
-            let p = &files[i].path;
-            let absolute = std::fs::canonicalize(p).unwrap_or_else(|_| p.clone());
-            match package
-                .as_deref()
-                .and_then(|d| absolute.strip_prefix(d).ok())
-            {
-                Some(rel) => rel.display().to_string(),
-                None => crate::emit::display_path(p),
-            }
-        };
-        let named: Vec<(String, FileSummary)> =
-            members.iter().map(|(i, s)| (path(*i), s.clone())).collect();
-        let scope = std::sync::Arc::new(CrateScope::new(named));
-        for (k, (i, s)) in members.iter().enumerate() {
+        let scope = std::sync::Arc::new(CrateScope::new(
+            members.iter().map(|(_, shown, s)| (shown.as_str(), s)),
+        ));
+        for (k, (i, _, s)) in members.iter().enumerate() {
             if all || scope.informs(k, s) {
-                again.push((*i, Some((scope.clone(), k))));
+                again.push((*i, crate::InCrate::Member(scope.clone(), k)));
             }
         }
     }

@@ -396,7 +396,7 @@ pub fn fix_source_in(
     opts: &FixOptions,
     shaders: &ShaderLibrary,
 ) -> FixOutcome {
-    fix_source_in_crate(source, filter, opts, shaders, None)
+    fix_source_in_crate(source, filter, opts, shaders, crate::InCrate::Alone)
 }
 
 /// [`fix_source_in`], for a Rust file linted as part of a crate

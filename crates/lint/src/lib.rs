@@ -125,30 +125,28 @@ pub fn lint_with(
     filter: &RuleFilter,
     shaders: &frontend::wgsl::ShaderLibrary,
 ) -> FileReport {
-    lint_in(source, filter, shaders, None).0
+    lint_in(source, filter, shaders, InCrate::Alone).0
 }
 
-/// The crate a Rust file is linted in: the crate's summary and the file's
-/// index in it (see [`frontend::rust_crate`]).
-pub type InCrate = Option<(std::sync::Arc<frontend::rust_crate::CrateScope>, usize)>;
+pub use frontend::rust_crate::InCrate;
 
-/// [`lint_with`], for a Rust file as part of the crate `krate` when given
-/// (what other files declare and write informs its calls and field
-/// reads), and the file's part of its crate's summary (`None` for a
-/// shader or a file that did not parse).
+/// [`lint_with`], for a Rust file as `krate` says: alone, alone with its
+/// part of its crate's summary made (returned; `None` otherwise, and for a
+/// shader or a file that did not parse), or as a member of a crate (what
+/// other files declare and write informs its calls and field reads).
 pub fn lint_in(
     source: &SourceFile,
     filter: &RuleFilter,
     shaders: &frontend::wgsl::ShaderLibrary,
     krate: InCrate,
 ) -> (FileReport, Option<frontend::rust_crate::FileSummary>) {
-    let lowered = match source.language {
-        Language::Rust => frontend::rust::lower_in(source, shaders, krate),
+    let mut lowered = match source.language {
+        Language::Rust => frontend::rust::lower_in(source, shaders, &krate),
         Language::Wgsl => lower(source, shaders),
     };
     let facts = halfpixel_flow::analysis::analyze(&lowered.flow);
     let diagnostics = diagnose_with(source, filter, &lowered.embedded, &lowered.flow, &facts);
-    let summary = crate_summary(source, &lowered, &facts);
+    let summary = crate_summary(source, &mut lowered, &facts);
     (report(source, filter, diagnostics, lowered), summary)
 }
 
@@ -156,10 +154,10 @@ pub fn lint_in(
 /// struct fields it writes with a value the analysis says can be negative.
 fn crate_summary(
     source: &SourceFile,
-    lowered: &frontend::Lowered,
+    lowered: &mut frontend::Lowered,
     facts: &halfpixel_flow::analysis::ModuleFacts,
 ) -> Option<frontend::rust_crate::FileSummary> {
-    let (declarations, used) = lowered.krate.as_ref()?;
+    let (declarations, used) = lowered.krate.take()?;
     let mut negative_fields = Vec::new();
     for w in &used.writes {
         let (Some(f), Some(ff)) = (
@@ -196,7 +194,7 @@ fn crate_summary(
     }
     let (calls, reads) = truncated_uses(&lowered.flow);
     Some(frontend::rust_crate::FileSummary {
-        declarations: declarations.clone(),
+        declarations,
         negative_fields,
         calls,
         reads,

@@ -22,6 +22,8 @@ pub struct Editions {
     fixed: Option<Edition>,
     cache: Mutex<HashMap<PathBuf, Option<Edition>>>,
     packages: Mutex<HashMap<PathBuf, Option<PathBuf>>>,
+    /// By folder as given: its package and its absolute path.
+    folders: Mutex<HashMap<PathBuf, (Option<PathBuf>, PathBuf)>>,
 }
 
 impl Editions {
@@ -30,6 +32,7 @@ impl Editions {
             fixed,
             cache: Mutex::default(),
             packages: Mutex::default(),
+            folders: Mutex::default(),
         }
     }
 
@@ -37,12 +40,31 @@ impl Editions {
     /// `[package]`) the file at `path` belongs to: its crate, for the
     /// crate-wide summary.
     pub fn package_of(&self, path: &Path) -> Option<PathBuf> {
+        self.package_and_folder(path).0
+    }
+
+    /// [`Editions::package_of`], and the file's folder as an absolute path.
+    pub fn package_and_folder(&self, path: &Path) -> (Option<PathBuf>, PathBuf) {
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
         };
+        let cached = self
+            .folders
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get(dir)
+            .cloned();
+        if let Some(found) = cached {
+            return found;
+        }
         let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
-        self.package_dir(&absolute)
+        let found = (self.package_dir(&absolute), absolute);
+        self.folders
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(dir.to_path_buf(), found.clone());
+        found
     }
 
     fn package_dir(&self, dir: &Path) -> Option<PathBuf> {

@@ -17,16 +17,17 @@ pub fn lower(source: &SourceFile) -> Lowered {
 /// Lowers a `.rs` file; WGSL embedded in it resolves `#import`s against
 /// `shaders`.
 pub fn lower_with_library(source: &SourceFile, shaders: &super::wgsl::ShaderLibrary) -> Lowered {
-    lower_in(source, shaders, None)
+    lower_in(source, shaders, &super::rust_crate::InCrate::Alone)
 }
 
-/// [`lower_with_library`], as file number `i` of the crate `krate` when
-/// given (`(krate, i)`): calls and field reads take what the crate's other
-/// files declare and write.
+/// [`lower_with_library`], as `krate` says: as a member of a crate, calls
+/// and field reads take what the crate's other files declare and write;
+/// summarized, the result has the file's declarations and writes
+/// ([`Lowered::krate`]).
 pub fn lower_in(
     source: &SourceFile,
     shaders: &super::wgsl::ShaderLibrary,
-    krate: Option<(std::sync::Arc<super::rust_crate::CrateScope>, usize)>,
+    krate: &super::rust_crate::InCrate,
 ) -> Lowered {
     let (offset, content) = strip_prelude(&source.text);
     let mut parsed = syn::parse_str::<syn::File>(content);
@@ -73,14 +74,19 @@ pub fn lower_in(
             if super::wants_statements(content) {
                 statements.visit_file(&file);
             }
-            let (flow, used) = super::rust_ir::lower_file_in(&file, &parsed_text, offset, krate);
+            let member = match krate {
+                super::rust_crate::InCrate::Member(scope, i) => Some((scope.clone(), *i)),
+                _ => None,
+            };
+            let (flow, used) = super::rust_ir::lower_file_in(&file, &parsed_text, offset, member);
+            let summarized = matches!(krate, super::rust_crate::InCrate::Summarized);
             let mut lowered = Lowered {
                 problems: Vec::new(),
                 analysed: true,
                 statements: statements.spans,
                 depth,
                 flow,
-                krate: Some((super::rust_crate::declarations(&file), used)),
+                krate: summarized.then(|| (super::rust_crate::declarations(&file), used)),
                 ..Default::default()
             };
             for (start, text) in embedded_wgsl(&file, &source.text, offset) {

@@ -9,7 +9,18 @@
 use crate::frontend::rust_ir::type_of;
 use halfpixel_flow::ir::{Param, Scalar, Ty, ValueId};
 use std::collections::HashMap;
-use syn::visit::Visit;
+
+/// How a Rust file is linted with respect to its crate.
+#[derive(Clone, Debug, Default)]
+pub enum InCrate {
+    /// Alone: no crate's summary in, none out.
+    #[default]
+    Alone,
+    /// Alone, and its part of its crate's summary made ([`FileSummary`]).
+    Summarized,
+    /// As file number `.1` of the crate whose summary is `.0`.
+    Member(std::sync::Arc<CrateScope>, usize),
+}
 
 /// A method of an inherent `impl` or a trait declaration.
 #[derive(Clone, Debug, PartialEq)]
@@ -72,16 +83,67 @@ pub struct FileSummary {
     pub reads: Vec<String>,
 }
 
-/// The declarations of a parsed file.
+/// The declarations of a parsed file (its items and those of its inline
+/// modules; nothing inside a function body).
 pub fn declarations(file: &syn::File) -> Declarations {
-    let mut d = Collect::default();
-    d.visit_file(file);
-    d.out
+    let mut out = Declarations::default();
+    collect(&file.items, &mut out);
+    out
 }
 
-#[derive(Default)]
-struct Collect {
-    out: Declarations,
+fn collect(items: &[syn::Item], out: &mut Declarations) {
+    for item in items {
+        match item {
+            syn::Item::Struct(s) => {
+                for f in &s.fields {
+                    if let Some(name) = &f.ident {
+                        out.fields
+                            .push((s.ident.to_string(), name.to_string(), type_of(&f.ty)));
+                    }
+                }
+            }
+            syn::Item::Trait(t) => {
+                let owner = t.ident.to_string();
+                for item in &t.items {
+                    if let syn::TraitItem::Fn(f) = item {
+                        out.methods.extend(method(&owner, &f.sig));
+                    }
+                }
+            }
+            syn::Item::Impl(i) => impl_items(i, out),
+            syn::Item::Mod(m) => {
+                if let Some((_, items)) = &m.content {
+                    collect(items, out);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+fn impl_items(i: &syn::ItemImpl, out: &mut Declarations) {
+    let Some(owner) = last_segment(&i.self_ty) else {
+        return;
+    };
+    match &i.trait_ {
+        None => {
+            for item in &i.items {
+                if let syn::ImplItem::Fn(f) = item {
+                    out.methods.extend(method(&owner, &f.sig));
+                }
+            }
+        }
+        Some((path, _)) if path.segments.last().is_some_and(|s| s.ident == "Iterator") => {
+            for item in &i.items {
+                if let syn::ImplItem::Type(t) = item {
+                    if let (true, Some(u)) = (t.ident == "Item", last_segment(&t.ty)) {
+                        out.items.push((owner.clone(), u));
+                    }
+                }
+            }
+        }
+        Some(_) => {}
+    }
 }
 
 fn last_segment(ty: &syn::Type) -> Option<String> {
@@ -139,51 +201,6 @@ fn method(owner: &str, sig: &syn::Signature) -> Option<Method> {
     })
 }
 
-impl<'a> Visit<'a> for Collect {
-    fn visit_item_fn(&mut self, _: &'a syn::ItemFn) {}
-    fn visit_item_struct(&mut self, s: &'a syn::ItemStruct) {
-        for f in &s.fields {
-            if let Some(name) = &f.ident {
-                self.out
-                    .fields
-                    .push((s.ident.to_string(), name.to_string(), type_of(&f.ty)));
-            }
-        }
-    }
-    fn visit_item_trait(&mut self, t: &'a syn::ItemTrait) {
-        let owner = t.ident.to_string();
-        for item in &t.items {
-            if let syn::TraitItem::Fn(f) = item {
-                self.out.methods.extend(method(&owner, &f.sig));
-            }
-        }
-    }
-    fn visit_item_impl(&mut self, i: &'a syn::ItemImpl) {
-        let Some(owner) = last_segment(&i.self_ty) else {
-            return;
-        };
-        match &i.trait_ {
-            None => {
-                for item in &i.items {
-                    if let syn::ImplItem::Fn(f) = item {
-                        self.out.methods.extend(method(&owner, &f.sig));
-                    }
-                }
-            }
-            Some((path, _)) if path.segments.last().is_some_and(|s| s.ident == "Iterator") => {
-                for item in &i.items {
-                    if let syn::ImplItem::Type(t) = item {
-                        if let (true, Some(u)) = (t.ident == "Item", last_segment(&t.ty)) {
-                            self.out.items.push((owner.clone(), u));
-                        }
-                    }
-                }
-            }
-            Some(_) => {}
-        }
-    }
-}
-
 /// What the files of one crate declare and write, gathered.
 #[derive(Debug, Default)]
 pub struct CrateScope {
@@ -202,26 +219,28 @@ pub struct CrateScope {
 impl CrateScope {
     /// The scope of the files whose paths (as messages show them) and
     /// summaries are given; a file's index is its place in `files`.
-    pub fn new(files: Vec<(String, FileSummary)>) -> CrateScope {
+    pub fn new<'s>(files: impl IntoIterator<Item = (&'s str, &'s FileSummary)>) -> CrateScope {
         let mut scope = CrateScope::default();
         let mut negative = Vec::new();
         for (i, (path, summary)) in files.into_iter().enumerate() {
-            scope.paths.push(path);
-            for m in summary.declarations.methods {
+            scope.paths.push(path.to_string());
+            for m in &summary.declarations.methods {
                 scope
                     .methods
                     .entry(m.name.clone())
                     .or_default()
-                    .push((i, m));
+                    .push((i, m.clone()));
             }
-            scope.items.extend(summary.declarations.items);
-            for (s, f, ty) in summary.declarations.fields {
-                let structs = scope.fields.entry(f).or_default();
-                if !structs.iter().any(|(t, _)| *t == s) {
-                    structs.push((s, ty));
+            scope
+                .items
+                .extend(summary.declarations.items.iter().cloned());
+            for (s, f, ty) in &summary.declarations.fields {
+                let structs = scope.fields.entry(f.clone()).or_default();
+                if !structs.iter().any(|(t, _)| t == s) {
+                    structs.push((s.clone(), *ty));
                 }
             }
-            negative.extend(summary.negative_fields.into_iter().map(|n| (i, n)));
+            negative.extend(summary.negative_fields.iter().cloned().map(|n| (i, n)));
         }
         // A float field: what truncation to a pixel can go wrong on.
         for (i, n) in negative {
