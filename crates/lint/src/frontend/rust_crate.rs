@@ -87,11 +87,21 @@ pub struct FileSummary {
 /// modules; nothing inside a function body).
 pub fn declarations(file: &syn::File) -> Declarations {
     let mut out = Declarations::default();
-    collect(&file.items, &mut out);
+    let aliases: HashMap<String, String> = super::rust_ir::use_entries(file).into_iter().collect();
+    let type_of = |ty: &syn::Type| {
+        let t = type_of(ty);
+        match (t.scalar, last_segment(ty).and_then(|n| aliases.get(&n))) {
+            (Scalar::Unknown, Some(aliased)) => {
+                super::rust_ir::type_named(aliased.rsplit("::").next().unwrap_or(aliased))
+            }
+            _ => t,
+        }
+    };
+    collect(&file.items, &type_of, &mut out);
     out
 }
 
-fn collect(items: &[syn::Item], out: &mut Declarations) {
+fn collect(items: &[syn::Item], type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut Declarations) {
     for item in items {
         match item {
             syn::Item::Struct(s) => {
@@ -106,14 +116,14 @@ fn collect(items: &[syn::Item], out: &mut Declarations) {
                 let owner = t.ident.to_string();
                 for item in &t.items {
                     if let syn::TraitItem::Fn(f) = item {
-                        out.methods.extend(method(&owner, &f.sig));
+                        out.methods.extend(method(&owner, &f.sig, type_of));
                     }
                 }
             }
-            syn::Item::Impl(i) => impl_items(i, out),
+            syn::Item::Impl(i) => impl_items(i, type_of, out),
             syn::Item::Mod(m) => {
                 if let Some((_, items)) = &m.content {
-                    collect(items, out);
+                    collect(items, type_of, out);
                 }
             }
             _ => {}
@@ -121,7 +131,7 @@ fn collect(items: &[syn::Item], out: &mut Declarations) {
     }
 }
 
-fn impl_items(i: &syn::ItemImpl, out: &mut Declarations) {
+fn impl_items(i: &syn::ItemImpl, type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut Declarations) {
     let Some(owner) = last_segment(&i.self_ty) else {
         return;
     };
@@ -129,7 +139,7 @@ fn impl_items(i: &syn::ItemImpl, out: &mut Declarations) {
         None => {
             for item in &i.items {
                 if let syn::ImplItem::Fn(f) = item {
-                    out.methods.extend(method(&owner, &f.sig));
+                    out.methods.extend(method(&owner, &f.sig, type_of));
                 }
             }
         }
@@ -157,7 +167,7 @@ fn last_segment(ty: &syn::Type) -> Option<String> {
     }
 }
 
-fn method(owner: &str, sig: &syn::Signature) -> Option<Method> {
+fn method(owner: &str, sig: &syn::Signature, type_of: &dyn Fn(&syn::Type) -> Ty) -> Option<Method> {
     if !matches!(sig.inputs.first(), Some(syn::FnArg::Receiver(_))) {
         return None;
     }

@@ -437,7 +437,7 @@ pub fn lower_into(
         for (i, input) in sig.inputs.iter().enumerate() {
             match input {
                 syn::FnArg::Typed(pt) => {
-                    let ty = type_of(&pt.ty);
+                    let ty = l.type_of(&pt.ty);
                     let pspan = l.span(&pt.pat);
                     let name = pat_name(&pt.pat).unwrap_or_else(|| format!("arg{i}"));
                     let n = l.b.add_param(Param {
@@ -866,6 +866,27 @@ impl Lowerer<'_> {
         None
     }
 
+    /// [`type_of`], through the file's aliases of primitive types
+    /// (`type Real = f32;`).
+    fn type_of(&self, ty: &syn::Type) -> Ty {
+        let t = type_of(ty);
+        if t.scalar != Scalar::Unknown {
+            return t;
+        }
+        match ty {
+            syn::Type::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => self
+                .scope
+                .uses
+                .get(&p.path.segments[0].ident.to_string())
+                .map(|aliased| type_named(aliased.rsplit("::").next().unwrap_or(aliased)))
+                .unwrap_or(t),
+            syn::Type::Reference(r) => self.type_of(&r.elem),
+            syn::Type::Paren(p) => self.type_of(&p.elem),
+            syn::Type::Group(g) => self.type_of(&g.elem),
+            _ => t,
+        }
+    }
+
     fn unit(&mut self, span: Span) -> ValueId {
         self.opaque(vec![], span)
     }
@@ -887,7 +908,7 @@ impl Lowerer<'_> {
                 self.declare(&i.ident.to_string(), v);
             }
             syn::Pat::Type(t) => {
-                let ty = type_of(&t.ty);
+                let ty = self.type_of(&t.ty);
                 if ty.scalar != Scalar::Unknown && self.ty(v).scalar == Scalar::Unknown {
                     self.b.set_ty(v, ty);
                 }
@@ -1278,7 +1299,7 @@ impl Lowerer<'_> {
             syn::Expr::Cast(c) => {
                 let v = self.expr(&c.expr);
                 let span = join(self.outer(&c.expr, v), self.span(&*c.ty));
-                let ty = type_of(&c.ty);
+                let ty = self.type_of(&c.ty);
                 self.push(Op::Cast(v), ty, span)
             }
             syn::Expr::Assign(a) => {
@@ -1725,7 +1746,7 @@ impl Lowerer<'_> {
             args.push(self.expr(a));
         }
         let turbofish = m.turbofish.as_ref().and_then(|t| match t.args.first() {
-            Some(syn::GenericArgument::Type(t)) => Some(type_of(t)),
+            Some(syn::GenericArgument::Type(t)) => Some(self.type_of(t)),
             _ => None,
         });
         let recv_ty = self.ty(recv);
@@ -1841,7 +1862,7 @@ impl Lowerer<'_> {
             for (i, p) in c.inputs.iter().enumerate() {
                 let s = l.span(p);
                 let ty = match p {
-                    syn::Pat::Type(t) => type_of(&t.ty),
+                    syn::Pat::Type(t) => l.type_of(&t.ty),
                     _ => Ty::UNKNOWN,
                 };
                 let v = l.push(Op::LambdaParam(i), ty, s);
