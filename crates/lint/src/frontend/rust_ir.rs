@@ -137,10 +137,13 @@ impl FileScope {
             }
         }
         let mut uses: HashMap<String, String> = uses.into_iter().collect();
-        // `use gfx::Canvas` of the file's own `mod gfx`: `crate::gfx::Canvas`.
+        // A path that starts with a name the file brings in goes through
+        // it: `use gfx::Canvas` of the file's own `mod gfx` is
+        // `crate::gfx::Canvas`, and `type Target = Sk;` after `use
+        // skia::Surface as Sk;` is `skia::Surface`.
         let local: HashMap<String, String> = uses
             .iter()
-            .filter(|(_, path)| path.starts_with("crate::"))
+            .filter(|(name, path)| !name.starts_with(GLOB) && path.as_str() != name.as_str())
             .map(|(name, path)| (name.clone(), path.clone()))
             .collect();
         for (name, path) in uses.iter_mut() {
