@@ -1778,11 +1778,26 @@ impl Lowerer<'_> {
         });
         // A getter of a container gives its element (`images.get_mut(&h)`
         // of `Assets<Image>`), an unwrap the value itself.
-        let result_type = recv_type.as_ref().and_then(|t| match name.as_str() {
-            "get" | "get_mut" => t
-                .split_once('<')
+        let inner = |t: &String| {
+            t.split_once('<')
                 .and_then(|(_, inner)| inner.strip_suffix('>'))
-                .map(str::to_string),
+                .map(str::to_string)
+        };
+        let result_type = recv_type.as_ref().and_then(|t| match name.as_str() {
+            "get" | "get_mut" => inner(t),
+            // A lock's or a cell's guard derefs to what it holds.
+            "lock" | "try_lock" | "read" | "write" | "borrow" | "borrow_mut"
+                if ["Mutex", "RwLock", "RefCell"].contains(
+                    &t.split('<')
+                        .next()
+                        .unwrap_or(t)
+                        .rsplit("::")
+                        .next()
+                        .unwrap_or(t),
+                ) =>
+            {
+                inner(t)
+            }
             "unwrap" | "expect" => Some(t.clone()),
             _ => None,
         });
