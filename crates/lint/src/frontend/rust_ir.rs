@@ -301,6 +301,25 @@ fn is_wrapper(name: &str) -> bool {
     )
 }
 
+/// The names of the `const` and `static` items declared in a function's
+/// body (not in functions nested in it).
+fn local_items(body: &syn::Block) -> Vec<String> {
+    #[derive(Default)]
+    struct Items(Vec<String>);
+    impl<'a> Visit<'a> for Items {
+        fn visit_item_const(&mut self, c: &'a syn::ItemConst) {
+            self.0.push(c.ident.to_string());
+        }
+        fn visit_item_static(&mut self, s: &'a syn::ItemStatic) {
+            self.0.push(s.ident.to_string());
+        }
+        fn visit_item_fn(&mut self, _: &'a syn::ItemFn) {}
+    }
+    let mut items = Items::default();
+    items.visit_block(body);
+    items.0
+}
+
 /// A type of the crate (`crate::Name`, or a single name, generics
 /// dropped): its last segment; `None` for another crate's or std's.
 fn crate_type(t: &str) -> Option<&str> {
@@ -423,6 +442,7 @@ pub fn lower_into(
         let mut l = Lowerer {
             b: Builder::new(name.clone(), positions.span(sig.span(), offset), None),
             fid: module.functions.len(),
+            local_items: body.map(local_items).unwrap_or_default(),
             externals,
             offset,
             positions: &positions,
@@ -701,6 +721,9 @@ struct Lowerer<'a> {
     b: Builder,
     /// The function's index in the module.
     fid: usize,
+    /// The `const` and `static` items declared in the function's body:
+    /// they shadow the file's of the same name.
+    local_items: Vec<String>,
     /// The index of the first method of another file ([`CrateUse::externals`]).
     externals: usize,
     offset: usize,
@@ -1268,11 +1291,11 @@ impl Lowerer<'_> {
                     }
                 }
                 let name = self.resolve_path(&p.path);
+                let item = p.path.segments[0].ident.to_string();
                 let table = p.qself.is_none()
                     && p.path.segments.len() == 1
-                    && self
-                        .scope
-                        .permutation(&p.path.segments[0].ident.to_string());
+                    && !self.local_items.contains(&item)
+                    && self.scope.permutation(&item);
                 let v = self.push(Op::Global(name), Ty::UNKNOWN, span);
                 if table {
                     self.b.reads_permutation(v);
