@@ -142,7 +142,10 @@ fn source_of(case: &Case) -> SourceFile {
 /// snapshot of the files' output.
 fn check_crate_case(case: &Case, bless: bool) -> Vec<String> {
     let opts = halfpixel::driver::CheckOptions::default();
-    let run = halfpixel::driver::check_paths(std::slice::from_ref(&case.path), &opts)
+    // Named from the repository root, as a user in it would, so messages
+    // that name the other files of the crate are the same on every machine.
+    let folder = PathBuf::from(relative(&case.path));
+    let run = halfpixel::driver::check_paths(std::slice::from_ref(&folder), &opts)
         .expect("the case's folder is linted");
     let mut failures = Vec::new();
     let mut annotated = false;
@@ -150,7 +153,7 @@ fn check_crate_case(case: &Case, bless: bool) -> Vec<String> {
     let mut files: Vec<_> = run.files.iter().collect();
     files.sort_by(|a, b| a.path.cmp(&b.path));
     for f in files {
-        let name = f.path.strip_prefix(&case.path).unwrap_or(&f.path).display();
+        let name = f.path.strip_prefix(&folder).unwrap_or(&f.path).display();
         let report = match &f.outcome {
             halfpixel::driver::Outcome::Linted { report, .. } => report,
             halfpixel::driver::Outcome::Failed(e) => {

@@ -693,22 +693,18 @@ fn in_crates(
     all: bool,
 ) -> Vec<(usize, crate::InCrate)> {
     type Member = (usize, String, FileSummary);
-    let mut crates: HashMap<Option<PathBuf>, Vec<Member>> = HashMap::new();
+    let mut crates: HashMap<PathBuf, Vec<Member>> = HashMap::new();
     let mut again = Vec::new();
     for (i, s) in summaries.into_iter().enumerate() {
         match s {
             Some(s) => {
                 let path = &files[i].path;
                 let (package, folder) = editions.package_and_folder(path);
-                // As messages name it: from the package's folder.
-                let shown = match (package.as_deref(), path.file_name()) {
-                    (Some(p), Some(name)) => match folder.strip_prefix(p) {
-                        Ok(rel) => rel.join(name).display().to_string(),
-                        Err(_) => crate::emit::display_path(path),
-                    },
-                    _ => crate::emit::display_path(path),
-                };
-                crates.entry(package).or_default().push((i, shown, s))
+                let key = crate_root(package.as_deref(), &folder, path);
+                crates
+                    .entry(key)
+                    .or_default()
+                    .push((i, crate::emit::display_path(path), s))
             }
             None if all && files[i].language == Language::Rust => {
                 again.push((i, crate::InCrate::Alone))
@@ -732,6 +728,36 @@ fn in_crates(
     }
     again.sort_by_key(|(i, _)| *i);
     again
+}
+
+/// The crate a file of a package is part of, as a path that names it: a
+/// package's `build.rs`, each of its `examples/`, `tests/`, `benches/` and
+/// `src/bin/` targets (a file, or a folder of files), and the rest (the
+/// library and `src/main.rs`). A file under no package is a crate with
+/// the files of its folder.
+fn crate_root(package: Option<&Path>, folder: &Path, path: &Path) -> PathBuf {
+    let Some(package) = package else {
+        return folder.to_path_buf();
+    };
+    let name = path.file_name().unwrap_or_default();
+    let Ok(rel) = folder.strip_prefix(package) else {
+        return package.to_path_buf();
+    };
+    let parts: Vec<&std::ffi::OsStr> = rel.iter().collect();
+    match parts.as_slice() {
+        [] if name == "build.rs" => package.join("build.rs"),
+        [dir, rest @ ..] if ["examples", "tests", "benches"].iter().any(|d| dir == d) => {
+            match rest.first() {
+                Some(target) => package.join(dir).join(target),
+                None => package.join(dir).join(name),
+            }
+        }
+        [src, bin, rest @ ..] if *src == "src" && *bin == "bin" => match rest.first() {
+            Some(target) => package.join("src/bin").join(target),
+            None => package.join("src/bin").join(name),
+        },
+        _ => package.to_path_buf(),
+    }
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {

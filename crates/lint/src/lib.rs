@@ -182,7 +182,7 @@ fn crate_summary(
         let line = source.line_col(value.span.start).line;
         let written = text(value.span);
         let what = match written == text(e.span) {
-            true => why,
+            true => format!("`{written}`: {why}"),
             false => format!("`{written}`, and {why}"),
         };
         negative_fields.push(frontend::rust_crate::NegativeField {

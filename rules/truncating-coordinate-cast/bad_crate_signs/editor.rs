@@ -19,3 +19,22 @@ pub fn draw_cursor<R: Renderer>(layout: &Layout, renderer: &mut R, x: f32) {
         renderer.rectangle(x as i32, run.top as i32, 1, run.height as u32, 0); //~ truncating-coordinate-cast
     }
 }
+
+pub fn draw_all<R: Renderer>(layout: &Layout, renderer: &mut R) {
+    for run in layout.all() {
+        renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+    }
+    for run in layout.visible() {
+        renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+    }
+    if let Some(run) = layout.first() {
+        renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+    }
+    let top = layout.all()[0].top;
+    renderer.rectangle(0, top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+}
+
+pub fn draw_at<R: Renderer>(renderer: &mut R, top: f32, scroll: f32) {
+    let run = crate::layout::run_at(top, scroll);
+    renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+}

@@ -38,3 +38,24 @@ impl Layout {
         }
     }
 }
+
+impl Layout {
+    pub fn all(&self) -> Vec<Run> {
+        self.runs().collect()
+    }
+
+    pub fn visible(&self) -> impl Iterator<Item = Run> {
+        self.runs()
+    }
+
+    pub fn first(&self) -> Option<Run> {
+        self.runs().next()
+    }
+}
+
+pub fn run_at(top: f32, scroll: f32) -> Run {
+    Run {
+        top: top - scroll,
+        height: 20.0,
+    }
+}

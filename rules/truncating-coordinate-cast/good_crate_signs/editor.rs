@@ -27,3 +27,38 @@ pub fn draw_foreign(canvas: &mut skia::Canvas, layout: &Layout) {
     let shifted = layout.shifted(3.0, 1.0);
     canvas.rectangle(shifted.left as i32, 0, 1, 1, 0);
 }
+
+pub fn draw_generic<C: skia::Draw>(canvas: &mut C, a: f32, b: f32) {
+    // Another crate's trait: its `rectangle`, not the crate's.
+    canvas.rectangle(0, (a - b) as i32, 1, 1, 0);
+}
+
+pub fn draw_dyn(canvas: &mut dyn skia::Draw, a: f32, b: f32) {
+    canvas.rectangle(0, (a - b) as i32, 1, 1, 0);
+}
+
+pub fn draw_rects(rects: &mut Vec<skia::Rect>, a: f32, b: f32) {
+    rects[0].rectangle(0, (a - b) as i32, 1, 1, 0);
+    for r in rects.iter_mut() {
+        r.rectangle(0, (a - b) as i32, 1, 1, 0);
+    }
+}
+
+pub fn draw_window(w: &mut crate::layout::Window, a: f32, b: f32) {
+    // A field of another crate's type.
+    w.canvas.rectangle(0, (a - b) as i32, 1, 1, 0);
+}
+
+pub fn draw_foreign_runs<R: Renderer>(renderer: &mut R, runs: &[textlib::Run]) {
+    // Another crate's runs: their `top` is not the crate's `Run::top`.
+    for run in runs {
+        renderer.rectangle(0, run.top as i32, 1, 1, 0);
+    }
+}
+
+pub fn draw_marks<R: Renderer>(renderer: &mut R, marks: &[crate::layout::Mark]) {
+    // `Mark::top` is written negative only by a test.
+    for m in marks {
+        renderer.rectangle(0, m.top as i32, 1, 1, 0);
+    }
+}

@@ -56,3 +56,28 @@ impl Layout {
         Shifted { left: x - dx }
     }
 }
+
+pub struct Window {
+    pub canvas: skia::Canvas,
+}
+
+pub struct Mark {
+    pub top: f32,
+}
+
+pub fn mark(line: usize) -> Mark {
+    Mark {
+        top: line as f32 * 20.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Mark;
+
+    #[test]
+    fn clips_above_the_top() {
+        let m = Mark { top: 0.0 - 30.0 };
+        assert!(m.top < 0.0);
+    }
+}

@@ -30,8 +30,9 @@ pub struct Method {
     pub name: String,
     /// `self` first; spans are the declaring file's.
     pub params: Vec<Param>,
-    /// The returned type's last segment, when it is a plain path (`Self`:
-    /// the owner).
+    /// The returned type as a path through the file's `use` items
+    /// (`crate::RunIter`, `Vec<crate::Run>`; `Self`: the owner's; `impl
+    /// Iterator<Item = T>`: `Iterator<T>`).
     pub returns: Option<String>,
     /// 1-based line of the signature in its file.
     pub line: usize,
@@ -47,14 +48,28 @@ pub struct FieldWrite {
     pub value: ValueId,
 }
 
+/// A named field of a struct.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Field {
+    pub strukt: String,
+    pub name: String,
+    pub ty: Ty,
+    /// Its type as a path through the declaring file's `use` items
+    /// (`skia::Canvas`, `crate::Run`, `Vec<crate::Run>`), when a path.
+    pub nominal: Option<String>,
+}
+
 /// What a file declares that other files of its crate can use.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Declarations {
     pub methods: Vec<Method>,
     /// `impl Iterator for T { type Item = U; }`: `(T, U)`, last segments.
     pub items: Vec<(String, String)>,
-    /// `(struct, field, type)` of each named field of the file's structs.
-    pub fields: Vec<(String, String, Ty)>,
+    /// Each named field of the file's structs.
+    pub fields: Vec<Field>,
+    /// The file's free functions: name and returned type
+    /// ([`Method::returns`]).
+    pub functions: Vec<(String, Option<String>)>,
 }
 
 /// A write of a struct field with a value that can be negative.
@@ -97,18 +112,61 @@ pub fn declarations(file: &syn::File) -> Declarations {
             _ => t,
         }
     };
-    collect(&file.items, &type_of, &mut out);
+    let nominal = |ty: &syn::Type| nominal(ty, &aliases);
+    collect(&file.items, &type_of, &nominal, &mut out);
     out
 }
 
-fn collect(items: &[syn::Item], type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut Declarations) {
+/// A field's type as a path through the file's `use` items, with its
+/// first type argument (`Vec<crate::Run>`).
+fn nominal(ty: &syn::Type, aliases: &HashMap<String, String>) -> Option<String> {
+    match ty {
+        syn::Type::Path(p) if p.qself.is_none() => {
+            let mut segments: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
+            if let Some(through) = aliases.get(&segments[0]) {
+                segments[0] = through.clone();
+            }
+            let path = segments.join("::");
+            let arg = match &p.path.segments.last()?.arguments {
+                syn::PathArguments::AngleBracketed(a) => a.args.iter().find_map(|g| match g {
+                    syn::GenericArgument::Type(t) => nominal(t, aliases),
+                    _ => None,
+                }),
+                _ => None,
+            };
+            Some(match arg {
+                Some(inner) => format!("{path}<{inner}>"),
+                None => path,
+            })
+        }
+        syn::Type::Reference(r) => nominal(&r.elem, aliases),
+        syn::Type::Paren(p) => nominal(&p.elem, aliases),
+        _ => None,
+    }
+}
+
+fn collect(
+    items: &[syn::Item],
+    type_of: &dyn Fn(&syn::Type) -> Ty,
+    nominal: &dyn Fn(&syn::Type) -> Option<String>,
+    out: &mut Declarations,
+) {
     for item in items {
         match item {
             syn::Item::Struct(s) => {
                 for f in &s.fields {
                     if let Some(name) = &f.ident {
-                        out.fields
-                            .push((s.ident.to_string(), name.to_string(), type_of(&f.ty)));
+                        out.fields.push(Field {
+                            strukt: s.ident.to_string(),
+                            name: name.to_string(),
+                            ty: type_of(&f.ty),
+                            nominal: nominal(&f.ty),
+                        });
                     }
                 }
             }
@@ -116,14 +174,22 @@ fn collect(items: &[syn::Item], type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut De
                 let owner = t.ident.to_string();
                 for item in &t.items {
                     if let syn::TraitItem::Fn(f) = item {
-                        out.methods.extend(method(&owner, &f.sig, type_of));
+                        out.methods.extend(method(&owner, &f.sig, type_of, nominal));
                     }
                 }
             }
-            syn::Item::Impl(i) => impl_items(i, type_of, out),
-            syn::Item::Mod(m) => {
+            syn::Item::Impl(i) => impl_items(i, type_of, nominal, out),
+            syn::Item::Fn(f) if !super::rust_ir::is_test(&f.attrs) => {
+                let returns = match &f.sig.output {
+                    syn::ReturnType::Type(_, t) => returned(t, "", nominal),
+                    syn::ReturnType::Default => None,
+                };
+                out.functions.push((f.sig.ident.to_string(), returns));
+            }
+            // Test code is no part of what the crate does.
+            syn::Item::Mod(m) if !super::rust_ir::is_test(&m.attrs) => {
                 if let Some((_, items)) = &m.content {
-                    collect(items, type_of, out);
+                    collect(items, type_of, nominal, out);
                 }
             }
             _ => {}
@@ -131,7 +197,12 @@ fn collect(items: &[syn::Item], type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut De
     }
 }
 
-fn impl_items(i: &syn::ItemImpl, type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut Declarations) {
+fn impl_items(
+    i: &syn::ItemImpl,
+    type_of: &dyn Fn(&syn::Type) -> Ty,
+    nominal: &dyn Fn(&syn::Type) -> Option<String>,
+    out: &mut Declarations,
+) {
     let Some(owner) = last_segment(&i.self_ty) else {
         return;
     };
@@ -139,7 +210,7 @@ fn impl_items(i: &syn::ItemImpl, type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut D
         None => {
             for item in &i.items {
                 if let syn::ImplItem::Fn(f) = item {
-                    out.methods.extend(method(&owner, &f.sig, type_of));
+                    out.methods.extend(method(&owner, &f.sig, type_of, nominal));
                 }
             }
         }
@@ -156,6 +227,37 @@ fn impl_items(i: &syn::ItemImpl, type_of: &dyn Fn(&syn::Type) -> Ty, out: &mut D
     }
 }
 
+/// What a method returns as a path ([`Method::returns`]).
+fn returned(
+    ty: &syn::Type,
+    owner: &str,
+    nominal: &dyn Fn(&syn::Type) -> Option<String>,
+) -> Option<String> {
+    if let syn::Type::ImplTrait(t) = ty {
+        // `impl Iterator<Item = Run>`: `Iterator<crate::Run>`.
+        return t.bounds.iter().find_map(|b| {
+            let syn::TypeParamBound::Trait(t) = b else {
+                return None;
+            };
+            let last = t.path.segments.last()?;
+            let syn::PathArguments::AngleBracketed(a) = &last.arguments else {
+                return None;
+            };
+            a.args.iter().find_map(|g| match g {
+                syn::GenericArgument::AssocType(item) if item.ident == "Item" => {
+                    returned(&item.ty, owner, nominal).map(|i| format!("Iterator<{i}>"))
+                }
+                _ => None,
+            })
+        });
+    }
+    let path = nominal(ty)?;
+    Some(match path.as_str() {
+        "Self" => format!("crate::{owner}"),
+        _ => path.replace("<Self>", &format!("<crate::{owner}>")),
+    })
+}
+
 fn last_segment(ty: &syn::Type) -> Option<String> {
     match ty {
         syn::Type::Path(p) if p.qself.is_none() => {
@@ -167,7 +269,12 @@ fn last_segment(ty: &syn::Type) -> Option<String> {
     }
 }
 
-fn method(owner: &str, sig: &syn::Signature, type_of: &dyn Fn(&syn::Type) -> Ty) -> Option<Method> {
+fn method(
+    owner: &str,
+    sig: &syn::Signature,
+    type_of: &dyn Fn(&syn::Type) -> Ty,
+    nominal: &dyn Fn(&syn::Type) -> Option<String>,
+) -> Option<Method> {
     if !matches!(sig.inputs.first(), Some(syn::FnArg::Receiver(_))) {
         return None;
     }
@@ -196,10 +303,7 @@ fn method(owner: &str, sig: &syn::Signature, type_of: &dyn Fn(&syn::Type) -> Ty)
         })
         .collect();
     let returns = match &sig.output {
-        syn::ReturnType::Type(_, t) => last_segment(t).map(|r| match r.as_str() {
-            "Self" => owner.to_string(),
-            _ => r,
-        }),
+        syn::ReturnType::Type(_, t) => returned(t, owner, nominal),
         syn::ReturnType::Default => None,
     };
     Some(Method {
@@ -217,8 +321,12 @@ pub struct CrateScope {
     /// By name: the file's index and the method.
     methods: HashMap<String, Vec<(usize, Method)>>,
     items: HashMap<String, String>,
-    /// By field name: the structs that declare it, and its type there.
-    fields: HashMap<String, Vec<(String, Ty)>>,
+    /// By `(struct, field)`: the field's type and path type.
+    fields: HashMap<(String, String), (Ty, Option<String>)>,
+    /// How many structs of each name the crate declares.
+    structs: HashMap<String, usize>,
+    /// By name: what the crate's free functions return.
+    functions: HashMap<String, Vec<Option<String>>>,
     /// By `(struct, field)`: why it can be negative.
     negative: HashMap<(String, String), String>,
     negative_names: std::collections::HashSet<String>,
@@ -244,18 +352,30 @@ impl CrateScope {
             scope
                 .items
                 .extend(summary.declarations.items.iter().cloned());
-            for (s, f, ty) in &summary.declarations.fields {
-                let structs = scope.fields.entry(f.clone()).or_default();
-                if !structs.iter().any(|(t, _)| t == s) {
-                    structs.push((s.clone(), *ty));
+            for (name, returns) in &summary.declarations.functions {
+                scope
+                    .functions
+                    .entry(name.clone())
+                    .or_default()
+                    .push(returns.clone());
+            }
+            let mut declared: Vec<&str> = Vec::new();
+            for f in &summary.declarations.fields {
+                if !declared.contains(&f.strukt.as_str()) {
+                    declared.push(&f.strukt);
+                    *scope.structs.entry(f.strukt.clone()).or_default() += 1;
                 }
+                scope.fields.insert(
+                    (f.strukt.clone(), f.name.clone()),
+                    (f.ty, f.nominal.clone()),
+                );
             }
             negative.extend(summary.negative_fields.iter().cloned().map(|n| (i, n)));
         }
         // A float field: what truncation to a pixel can go wrong on.
         for (i, n) in negative {
             if scope
-                .field_type(Some(&n.strukt), &n.field)
+                .field_type(&n.strukt, &n.field)
                 .is_none_or(|t| !t.is_float())
             {
                 continue;
@@ -322,10 +442,38 @@ impl CrateScope {
         types.all(|t| t == Some(first)).then_some(first)
     }
 
+    /// What a call of the crate's free function `name` returns, when
+    /// every one of that name returns the same type.
+    pub fn function_returns(&self, name: &str) -> Option<&str> {
+        let mut types = self.functions.get(name)?.iter().map(Option::as_deref);
+        let first = types.next()??;
+        types.all(|t| t == Some(first)).then_some(first)
+    }
+
+    /// A returned type (`Vec<crate::Run>`) whose innermost type is one
+    /// the crate declares.
+    pub fn returns_own(&self, t: &str) -> bool {
+        let mut t = t;
+        while let Some((base, rest)) = t.split_once('<') {
+            let base = base.rsplit("::").next().unwrap_or(base);
+            if ![
+                "Vec", "VecDeque", "Option", "HashSet", "BTreeSet", "Iterator",
+            ]
+            .contains(&base)
+            {
+                break;
+            }
+            t = rest.strip_suffix('>').unwrap_or(rest);
+        }
+        t.strip_prefix("crate::")
+            .map(|t| t.rsplit("::").next().unwrap_or(t))
+            .is_some_and(|t| self.declares_type(t))
+    }
+
     /// The crate declares a struct (with named fields) or an iterator
     /// named `ty`.
     pub fn declares_type(&self, ty: &str) -> bool {
-        self.items.contains_key(ty) || self.fields.values().any(|s| s.iter().any(|(s, _)| s == ty))
+        self.items.contains_key(ty) || self.structs.contains_key(ty)
     }
 
     /// What iterating over a value of type `ty` yields.
@@ -333,33 +481,30 @@ impl CrateScope {
         self.items.get(ty).map(String::as_str)
     }
 
-    /// The struct of the crate whose field `field` a value of type `ty`
-    /// reads (of unknown type: the one struct of the crate that declares
-    /// it, if one alone does), and the field's type.
-    fn field_of<'s>(&'s self, ty: Option<&'s str>, field: &str) -> Option<(&'s str, Ty)> {
-        let structs = self.fields.get(field)?;
-        match ty {
-            Some(t) => structs
-                .iter()
-                .find(|(s, _)| s == t)
-                .map(|(s, ty)| (s.as_str(), *ty)),
-            None => match structs.as_slice() {
-                [(one, ty)] => Some((one.as_str(), *ty)),
-                _ => None,
-            },
+    /// The field `field` of the crate's struct `strukt`, when the crate
+    /// declares one struct of that name: its type and path type.
+    fn field_of(&self, strukt: &str, field: &str) -> Option<&(Ty, Option<String>)> {
+        if self.structs.get(strukt) != Some(&1) {
+            return None;
         }
+        self.fields.get(&(strukt.to_string(), field.to_string()))
     }
 
-    /// The type of the field `field` of a value of type `ty`
-    /// ([`CrateScope::field_of`]).
-    pub fn field_type(&self, ty: Option<&str>, field: &str) -> Option<Ty> {
-        self.field_of(ty, field).map(|(_, t)| t)
+    /// The type of the field `field` of the crate's struct `strukt`.
+    pub fn field_type(&self, strukt: &str, field: &str) -> Option<Ty> {
+        self.field_of(strukt, field).map(|(t, _)| *t)
     }
 
-    /// Why the field `field` of a value of type `ty` can be negative
-    /// ([`CrateScope::field_of`]).
-    pub fn negative_field(&self, ty: Option<&str>, field: &str) -> Option<&str> {
-        let (strukt, _) = self.field_of(ty, field)?;
+    /// The path type of the field `field` of the crate's struct `strukt`
+    /// (`skia::Canvas`).
+    pub fn field_nominal(&self, strukt: &str, field: &str) -> Option<&str> {
+        self.field_of(strukt, field)?.1.as_deref()
+    }
+
+    /// Why the field `field` of the crate's struct `strukt` can be
+    /// negative.
+    pub fn negative_field(&self, strukt: &str, field: &str) -> Option<&str> {
+        self.field_of(strukt, field)?;
         self.negative
             .get(&(strukt.to_string(), field.to_string()))
             .map(String::as_str)

@@ -320,6 +320,56 @@ fn local_items(body: &syn::Block) -> Vec<String> {
     items.0
 }
 
+/// The trait bounds of a signature's type parameters, inline and in its
+/// `where` clause: `(parameter, trait)`.
+fn trait_bounds(sig: &syn::Signature) -> impl Iterator<Item = (&syn::Ident, &syn::Path)> + '_ {
+    fn trait_path(b: &syn::TypeParamBound) -> Option<&syn::Path> {
+        match b {
+            syn::TypeParamBound::Trait(t) => Some(&t.path),
+            _ => None,
+        }
+    }
+    let inline = sig.generics.type_params().flat_map(move |t| {
+        t.bounds
+            .iter()
+            .filter_map(trait_path)
+            .map(move |b| (&t.ident, b))
+    });
+    let clause = sig.generics.where_clause.iter().flat_map(move |w| {
+        w.predicates.iter().flat_map(move |p| match p {
+            syn::WherePredicate::Type(pt) => match &pt.bounded_ty {
+                syn::Type::Path(tp) if tp.path.segments.len() == 1 => {
+                    let ident = &tp.path.segments[0].ident;
+                    pt.bounds
+                        .iter()
+                        .filter_map(trait_path)
+                        .map(move |b| (ident, b))
+                        .collect::<Vec<_>>()
+                }
+                _ => Vec::new(),
+            },
+            _ => Vec::new(),
+        })
+    });
+    inline.chain(clause)
+}
+
+/// The element type of a container type (`Vec<T>`, `[T]`, `Option<T>`,
+/// `VecDeque<T>`, `HashSet<T>`, `BTreeSet<T>`).
+fn element(t: &str) -> Option<&str> {
+    if let Some(inner) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+        return Some(inner);
+    }
+    let (base, rest) = t.split_once('<')?;
+    let base = base.rsplit("::").next().unwrap_or(base);
+    matches!(
+        base,
+        "Vec" | "VecDeque" | "Option" | "HashSet" | "BTreeSet" | "Iterator"
+    )
+    .then(|| rest.strip_suffix('>'))
+    .flatten()
+}
+
 /// A type of the crate (`crate::Name`, or a single name, generics
 /// dropped): its last segment; `None` for another crate's or std's.
 fn crate_type(t: &str) -> Option<&str> {
@@ -437,11 +487,13 @@ pub fn lower_into(
         sig,
         generics,
         body,
+        test,
     } in &names.items
     {
         let mut l = Lowerer {
             b: Builder::new(name.clone(), positions.span(sig.span(), offset), None),
             fid: module.functions.len(),
+            test: *test,
             local_items: body.map(local_items).unwrap_or_default(),
             externals,
             offset,
@@ -449,6 +501,7 @@ pub fn lower_into(
             scope,
             owner: owner.clone(),
             generics,
+            sig,
             scopes: vec![HashMap::default()],
             loops: Vec::new(),
             aggregates: HashMap::default(),
@@ -521,6 +574,9 @@ struct Item<'a> {
     generics: Vec<String>,
     /// `None`: a trait method declared without a body.
     body: Option<&'a syn::Block>,
+    /// In test code: a `#[test]` or `#[cfg(test)]` function, or in a
+    /// `#[cfg(test)]` module.
+    test: bool,
 }
 
 #[derive(Default)]
@@ -532,6 +588,16 @@ struct Collector<'f> {
     in_trait: Option<String>,
     /// The type parameters of the `impl` or trait being visited.
     outer_generics: Vec<String>,
+    /// In a `#[cfg(test)]` module.
+    in_test: bool,
+}
+
+/// `#[test]` or `#[cfg(test)]`.
+pub(crate) fn is_test(attrs: &[syn::Attribute]) -> bool {
+    attrs.iter().any(|a| {
+        a.path().is_ident("test")
+            || (a.path().is_ident("cfg") && a.parse_args::<syn::Ident>().is_ok_and(|i| i == "test"))
+    })
 }
 
 /// The names of the type parameters `g` declares.
@@ -545,6 +611,7 @@ impl<'f> Collector<'f> {
         sig: &'f syn::Signature,
         body: Option<&'f syn::Block>,
         owner: Option<String>,
+        attrs: &[syn::Attribute],
     ) {
         let mut generics = self.outer_generics.clone();
         generics.extend(type_params(&sig.generics));
@@ -554,14 +621,21 @@ impl<'f> Collector<'f> {
             sig,
             generics,
             body,
+            test: self.in_test || is_test(attrs),
         });
     }
 }
 
 impl<'f> Visit<'f> for Collector<'f> {
+    fn visit_item_mod(&mut self, m: &'f syn::ItemMod) {
+        let outer = self.in_test;
+        self.in_test |= is_test(&m.attrs);
+        syn::visit::visit_item_mod(self, m);
+        self.in_test = outer;
+    }
     fn visit_item_fn(&mut self, f: &'f syn::ItemFn) {
         let outer_generics = std::mem::take(&mut self.outer_generics);
-        self.push(&f.sig, Some(&f.block), None);
+        self.push(&f.sig, Some(&f.block), None, &f.attrs);
         let owner = self.owner.take();
         let in_trait = self.in_trait.take();
         syn::visit::visit_item_fn(self, f);
@@ -596,7 +670,7 @@ impl<'f> Visit<'f> for Collector<'f> {
         self.outer_generics = outer_generics;
     }
     fn visit_impl_item_fn(&mut self, f: &'f syn::ImplItemFn) {
-        self.push(&f.sig, Some(&f.block), self.owner.clone());
+        self.push(&f.sig, Some(&f.block), self.owner.clone(), &f.attrs);
         let owner = self.owner.take();
         let in_trait = self.in_trait.take();
         syn::visit::visit_impl_item_fn(self, f);
@@ -605,12 +679,12 @@ impl<'f> Visit<'f> for Collector<'f> {
     }
     fn visit_trait_item_fn(&mut self, f: &'f syn::TraitItemFn) {
         match &f.default {
-            Some(b) => self.push(&f.sig, Some(b), None),
+            Some(b) => self.push(&f.sig, Some(b), None, &f.attrs),
             // Only a method: a bodiless `fn` with no receiver is no
             // function anything resolves a method call to.
             None if matches!(f.sig.inputs.first(), Some(syn::FnArg::Receiver(_))) => {
                 let owner = self.in_trait.clone();
-                self.push(&f.sig, None, owner);
+                self.push(&f.sig, None, owner, &f.attrs);
             }
             None => {}
         }
@@ -721,6 +795,9 @@ struct Lowerer<'a> {
     b: Builder,
     /// The function's index in the module.
     fid: usize,
+    /// The function is test code ([`Item::test`]): its writes say nothing
+    /// of what the crate's fields hold.
+    test: bool,
     /// The `const` and `static` items declared in the function's body:
     /// they shadow the file's of the same name.
     local_items: Vec<String>,
@@ -736,6 +813,8 @@ struct Lowerer<'a> {
     /// The type parameters in scope (`Self` too): no type a value is
     /// known to have.
     generics: &'a [String],
+    /// The function's signature (its type parameters' bounds).
+    sig: &'a syn::Signature,
     scopes: Vec<HashMap<String, Var>>,
     loops: Vec<Loop>,
     /// Tuples and struct literals built here, by field name, so reading a
@@ -808,7 +887,11 @@ impl Lowerer<'_> {
             syn::Type::Path(p) if p.qself.is_none() => {
                 let last = p.path.segments.last()?;
                 if p.path.segments.len() == 1 && self.generics.iter().any(|g| last.ident == g) {
-                    return None;
+                    // `C: skia::Draw`: a type of another crate's trait.
+                    return trait_bounds(self.sig)
+                        .filter(|(param, _)| last.ident == **param)
+                        .map(|(_, bound)| self.resolve_type(bound))
+                        .find(|t| is_foreign_type(t));
                 }
                 let arg = match &last.arguments {
                     syn::PathArguments::AngleBracketed(a) => a.args.iter().find_map(|g| match g {
@@ -828,6 +911,18 @@ impl Lowerer<'_> {
                         })
                     }
                 }
+            }
+            // `dyn skia::Draw`, `impl Draw`: the trait's path.
+            syn::Type::TraitObject(syn::TypeTraitObject { bounds, .. })
+            | syn::Type::ImplTrait(syn::TypeImplTrait { bounds, .. }) => {
+                bounds.iter().find_map(|b| match b {
+                    syn::TypeParamBound::Trait(t) => Some(self.resolve_type(&t.path)),
+                    _ => None,
+                })
+            }
+            syn::Type::Slice(syn::TypeSlice { elem, .. })
+            | syn::Type::Array(syn::TypeArray { elem, .. }) => {
+                self.type_path(elem).map(|t| format!("[{t}]"))
             }
             _ => None,
         }
@@ -939,7 +1034,7 @@ impl Lowerer<'_> {
                     self.b.set_ty(v, ty);
                 }
                 if let Some(t) = self.type_path(&t.ty) {
-                    self.nominal.entry(v).or_insert(t);
+                    self.nominal.insert(v, t);
                 }
                 self.bind_pat(&t.pat, v);
             }
@@ -968,6 +1063,11 @@ impl Lowerer<'_> {
             syn::Pat::TupleStruct(ts) => {
                 let s = self.span(ts);
                 let inner = self.opaque(vec![v], s);
+                let some = ts.path.is_ident("Some") || ts.path.is_ident("Ok");
+                if let (true, Some(t)) = (some, self.nominal_of(v).and_then(|t| element(t))) {
+                    let t = t.to_string();
+                    self.nominal.insert(inner, t);
+                }
                 for (i, p) in ts.elems.iter().enumerate() {
                     let f = if ts.elems.len() == 1 {
                         inner
@@ -1030,14 +1130,17 @@ impl Lowerer<'_> {
             return;
         };
         let strukt = match self.nominal_of(base) {
-            Some(t) => match crate_type(t) {
-                Some(t) => Some(t.to_string()),
-                None => return,
-            },
+            Some(t) => crate_type(t).map(str::to_string),
             None => self.is_self(base).then(|| self.owner.clone()).flatten(),
         };
-        let ty = k.field_type(strukt.as_deref(), name);
-        if let Some(why) = k.negative_field(strukt.as_deref(), name) {
+        let Some(strukt) = strukt else {
+            return;
+        };
+        if let Some(t) = k.field_nominal(&strukt, name) {
+            self.nominal.insert(v, t.to_string());
+        }
+        let ty = k.field_type(&strukt, name);
+        if let Some(why) = k.negative_field(&strukt, name) {
             let why = why.to_string();
             self.b.negative_elsewhere(v, why);
         }
@@ -1190,22 +1293,26 @@ impl Lowerer<'_> {
                 self.b.def(self.block, var, value)
             }
             None => {
-                // `self.field = value` in the struct's `impl`.
-                if let (syn::Expr::Field(fe), Some(owner)) = (target, &self.owner) {
-                    let is_self =
-                        matches!(&*fe.base, syn::Expr::Path(p) if p.path.is_ident("self"));
-                    if let (true, syn::Member::Named(field)) = (is_self, &fe.member) {
+                // A store through a field, index or pointer: its operands
+                // are still evaluated.
+                let t = self.expr(target);
+                // `self.top = …` in the struct's `impl`, `run.top -= dy` of
+                // a value of a type of the crate.
+                if let Op::Field(base, field) = &self.b.value(t).op {
+                    let (base, field) = (*base, field.clone());
+                    let strukt = match self.nominal_of(base) {
+                        Some(n) => crate_type(n).map(str::to_string),
+                        None => self.is_self(base).then(|| self.owner.clone()).flatten(),
+                    };
+                    if let (Some(strukt), false) = (strukt, self.test) {
                         self.scope.crate_use.borrow_mut().writes.push(FieldWrite {
-                            strukt: owner.clone(),
-                            field: field.to_string(),
+                            strukt,
+                            field,
                             function: self.fid,
                             value,
                         });
                     }
                 }
-                // A store through a field, index or pointer: its operands
-                // are still evaluated.
-                let t = self.expr(target);
                 let s = self.span(target);
                 self.opaque(vec![t, value], s);
             }
@@ -1356,7 +1463,12 @@ impl Lowerer<'_> {
                 } else {
                     Ty::UNKNOWN
                 };
-                self.push(Op::Index(base, idx), ty, span)
+                let v = self.push(Op::Index(base, idx), ty, span);
+                if let Some(e) = self.nominal_of(base).and_then(|t| element(t)) {
+                    let e = e.to_string();
+                    self.nominal.insert(v, e);
+                }
+                v
             }
             syn::Expr::Call(c) => self.call(c),
             syn::Expr::MethodCall(m) => self.method(m),
@@ -1409,7 +1521,7 @@ impl Lowerer<'_> {
                     s => s.to_string(),
                 };
                 let ty = type_named(&strukt);
-                {
+                if !self.test {
                     let mut used = self.scope.crate_use.borrow_mut();
                     for (field, value) in &fields {
                         if field.parse::<usize>().is_err() {
@@ -1753,8 +1865,23 @@ impl Lowerer<'_> {
             true => self.nominal_of(args[0]).cloned().or(constructed),
             false => constructed,
         };
+        // What a function of another crate returns is no type of this one
+        // (`let c = skia::surface();`).
+        let foreign = match (&constructed, &callee) {
+            (None, Callee::Path(p)) if is_foreign_type(p) => Some(format!("{p}::<result>")),
+            _ => None,
+        };
+        // A free function of the crate (`crate::layout::run(…)`, or one a
+        // `use` brings in): what the crate's functions of that name return.
+        let own = match (&constructed, &callee, self.scope.crate_scope()) {
+            (None, Callee::Path(p), Some(k)) if !is_foreign_type(p) => k
+                .function_returns(p.rsplit("::").next().unwrap_or(p))
+                .filter(|t| k.returns_own(t))
+                .map(str::to_string),
+            _ => None,
+        };
         let call = self.push(Op::Call(callee, args), ty, span);
-        if let Some(t) = constructed {
+        if let Some(t) = constructed.or(foreign).or(own) {
             self.nominal.insert(call, t);
         }
         call
@@ -1822,6 +1949,8 @@ impl Lowerer<'_> {
                 inner(t)
             }
             "unwrap" | "expect" => Some(t.clone()),
+            // Iterating a container: what the loop takes is its element.
+            "iter" | "iter_mut" | "into_iter" | "drain" if element(t).is_some() => Some(t.clone()),
             _ => None,
         });
         // A method of one library type (bevy's `Image::get_color_at`)
@@ -1849,11 +1978,17 @@ impl Lowerer<'_> {
             true => self.scope.crate_method(&callee, receiver),
             false => None,
         };
-        let returned = match (
-            from_crate && !foreign,
-            &result_type,
-            self.scope.crate_scope(),
-        ) {
+        // What it returns, by the crate's declarations (the file's too).
+        let typed = !callee.contains("::")
+            && halfpixel_flow::api::method_effect(&callee).is_none()
+            && !foreign;
+        let returned = match (typed, &result_type, self.scope.crate_scope()) {
+            // `iter.next()` of a container's iterator: its element.
+            (_, None, _)
+                if callee == "next" && recv_type.as_deref().and_then(element).is_some() =>
+            {
+                recv_type.as_deref().and_then(element).map(str::to_string)
+            }
             // `iter.next()` of an iterator of the crate: what it yields.
             (_, None, Some(k))
                 if callee == "next" && receiver.is_some_and(|r| k.item(r).is_some()) =>
@@ -1864,8 +1999,8 @@ impl Lowerer<'_> {
             }
             (true, None, Some(k)) => k
                 .returns(&callee, receiver)
-                .filter(|t| k.declares_type(t))
-                .map(|t| format!("crate::{t}")),
+                .filter(|t| k.returns_own(t))
+                .map(str::to_string),
             _ => None,
         };
         let target = target.or(external.map(|k| self.externals + k));
@@ -2026,13 +2161,13 @@ impl Lowerer<'_> {
             let item = l.push(Op::Next(iter), Ty::UNKNOWN, ps);
             // What an iterator of the crate yields (`impl Iterator for
             // LayoutRunIter { type Item = LayoutRun; }`).
-            let yields = l
-                .nominal_of(iter)
-                .and_then(|t| crate_type(t))
-                .and_then(|t| {
+            let yields = l.nominal_of(iter).and_then(|t| match element(t) {
+                Some(e) => Some(e.to_string()),
+                None => {
                     let k = l.scope.crate_scope()?;
-                    Some(format!("crate::{}", k.item(t)?))
-                });
+                    Some(format!("crate::{}", k.item(crate_type(t)?)?))
+                }
+            });
             if let Some(t) = yields {
                 l.nominal.insert(item, t);
             }
