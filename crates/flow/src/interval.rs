@@ -375,6 +375,19 @@ impl Pass<'_> {
                     .collect();
                 Interval::join(&items)
             }
+            Op::Call(..)
+                if !self.f.negative_elsewhere.is_empty()
+                    && self.f.negative_elsewhere(v).is_some() =>
+            {
+                Interval::new(
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    Some(Evidence {
+                        span: self.span(v),
+                        message: self.f.negative_elsewhere(v).unwrap_or_default().to_string(),
+                    }),
+                )
+            }
             Op::Field(base, name) => match self.f.negative_elsewhere(v) {
                 Some(why) => Interval::new(
                     f64::NEG_INFINITY,

@@ -382,7 +382,8 @@ pub struct Function {
     /// in shuffled order, or one such run written twice (Perlin's
     /// doubled table). What such a table maps a subscript to is a hash.
     pub permutations: Vec<ValueId>,
-    /// Reads of a struct field that a function of another part of the
+    /// Reads of a struct field (directly, or through a getter method
+    /// whose body is the field) that a function of another part of the
     /// crate (or of this file, as the crate's summary saw it) writes with
     /// a value that can be negative, sorted, with that write said in words
     /// (a `{text}` in it is the read's text).

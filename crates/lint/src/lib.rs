@@ -228,9 +228,14 @@ fn truncated_uses(flow: &halfpixel_flow::ir::Module) -> (Vec<String>, Vec<String
             if depth > 8 || !seen.insert(v) {
                 continue;
             }
-            if let Op::Field(_, name) = &f.values[v].op {
-                reads.push(name.clone());
-                continue;
+            match &f.values[v].op {
+                Op::Field(_, name) => {
+                    reads.push(name.clone());
+                    continue;
+                }
+                // A getter, perhaps.
+                Op::Call(Callee::Method(m), args) if args.len() == 1 => reads.push(m.clone()),
+                _ => {}
             }
             if matches!(
                 f.values[v].op,

@@ -1,4 +1,4 @@
-use crate::layout::Layout;
+use crate::layout::{Layout, Run};
 use crate::render::Renderer;
 
 pub fn draw_selection<R: Renderer>(layout: &Layout, renderer: &mut R, width: f32) {
@@ -37,4 +37,8 @@ pub fn draw_all<R: Renderer>(layout: &Layout, renderer: &mut R) {
 pub fn draw_at<R: Renderer>(renderer: &mut R, top: f32, scroll: f32) {
     let run = crate::layout::run_at(top, scroll);
     renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+}
+
+pub fn draw_through_getter<R: Renderer>(renderer: &mut R, run: &Run) {
+    renderer.rectangle(0, run.top() as i32, 1, 1, 0); //~ truncating-coordinate-cast
 }

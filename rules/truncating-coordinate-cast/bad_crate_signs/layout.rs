@@ -59,3 +59,9 @@ pub fn run_at(top: f32, scroll: f32) -> Run {
         height: 20.0,
     }
 }
+
+impl Run {
+    pub fn top(&self) -> f32 {
+        self.top
+    }
+}

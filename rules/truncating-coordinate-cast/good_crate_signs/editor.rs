@@ -62,3 +62,8 @@ pub fn draw_marks<R: Renderer>(renderer: &mut R, marks: &[crate::layout::Mark]) 
         renderer.rectangle(0, m.top as i32, 1, 1, 0);
     }
 }
+
+pub fn draw_through_getter<R: Renderer>(renderer: &mut R, run: &crate::layout::Run) {
+    // `Run::top` is never written negative: its getter neither.
+    renderer.rectangle(0, run.top() as i32, 1, 1, 0);
+}

@@ -81,3 +81,9 @@ mod tests {
         assert!(m.top < 0.0);
     }
 }
+
+impl Run {
+    pub fn top(&self) -> f32 {
+        self.top
+    }
+}

@@ -36,6 +36,9 @@ pub struct Method {
     pub returns: Option<String>,
     /// 1-based line of the signature in its file.
     pub line: usize,
+    /// A getter: the field of `self` its body returns (`fn top(&self) ->
+    /// f32 { self.top }`).
+    pub getter: Option<String>,
 }
 
 /// A write of a struct field found while lowering: a struct literal's
@@ -210,7 +213,11 @@ fn impl_items(
         None => {
             for item in &i.items {
                 if let syn::ImplItem::Fn(f) = item {
-                    out.methods.extend(method(&owner, &f.sig, type_of, nominal));
+                    out.methods
+                        .extend(method(&owner, &f.sig, type_of, nominal).map(|m| Method {
+                            getter: getter(&f.block),
+                            ..m
+                        }));
                 }
             }
         }
@@ -312,7 +319,31 @@ fn method(
         params,
         returns,
         line: sig.ident.span().start().line,
+        getter: None,
     })
+}
+
+/// The field of `self` a method's body is (`self.top`, `&self.top`), if
+/// that is all it is.
+fn getter(body: &syn::Block) -> Option<String> {
+    let [syn::Stmt::Expr(e, None)] = body.stmts.as_slice() else {
+        return None;
+    };
+    let mut e = e;
+    loop {
+        match e {
+            syn::Expr::Reference(r) => e = &r.expr,
+            syn::Expr::Paren(p) => e = &p.expr,
+            syn::Expr::Field(f) => {
+                let is_self = matches!(&*f.base, syn::Expr::Path(p) if p.path.is_ident("self"));
+                return match (&f.member, is_self) {
+                    (syn::Member::Named(n), true) => Some(n.to_string()),
+                    _ => None,
+                };
+            }
+            _ => return None,
+        }
+    }
 }
 
 /// What the files of one crate declare and write, gathered.
@@ -383,6 +414,13 @@ impl CrateScope {
             let path = &scope.paths[i];
             let why = format!("`{{text}}` can be negative: {path}:{} {}", n.line, n.why);
             scope.negative_names.insert(n.field.clone());
+            for ms in scope.methods.values() {
+                for (_, m) in ms {
+                    if m.owner == n.strukt && m.getter.as_deref() == Some(n.field.as_str()) {
+                        scope.negative_names.insert(m.name.clone());
+                    }
+                }
+            }
             scope.negative.entry((n.strukt, n.field)).or_insert(why);
         }
         scope
@@ -440,6 +478,21 @@ impl CrateScope {
             .map(|(_, m)| m.returns.as_deref());
         let first = types.next()??;
         types.all(|t| t == Some(first)).then_some(first)
+    }
+
+    /// The field the method `name` of the crate's struct `strukt` returns
+    /// (a getter), when one method of that name is declared for it.
+    pub fn getter(&self, strukt: &str, name: &str) -> Option<&str> {
+        let mut found = self
+            .methods
+            .get(name)?
+            .iter()
+            .filter(|(_, m)| m.owner == strukt);
+        let (_, m) = found.next()?;
+        if found.next().is_some() {
+            return None;
+        }
+        m.getter.as_deref()
     }
 
     /// What a call of the crate's free function `name` returns, when

@@ -2003,8 +2003,29 @@ impl Lowerer<'_> {
                 .map(str::to_string),
             _ => None,
         };
+        // A getter of a struct of the crate reads its field.
+        let got = match (receiver, self.scope.crate_scope()) {
+            (Some(r), Some(k)) if args.len() == 1 => {
+                k.getter(r, &callee).map(|f| (r.to_string(), f.to_string()))
+            }
+            _ => None,
+        };
         let target = target.or(external.map(|k| self.externals + k));
         let call = self.push(Op::Call(Callee::Method(callee), args), ty, span);
+        if let (Some((strukt, field)), Some(k)) = (&got, self.scope.crate_scope()) {
+            if let Some(t) = k
+                .field_type(strukt, field)
+                .filter(|t| t.scalar != Scalar::Unknown)
+            {
+                if self.ty(call).scalar == Scalar::Unknown {
+                    self.b.set_ty(call, t);
+                }
+            }
+            if let Some(why) = k.negative_field(strukt, field) {
+                let why = why.to_string();
+                self.b.negative_elsewhere(call, why);
+            }
+        }
         if let Some(t) = result_type.or(returned) {
             self.nominal.insert(call, t);
         }
