@@ -86,11 +86,17 @@ pub fn serve(input: impl Read + Send + 'static, output: impl Write + 'static) ->
         .spawn(move || {
             // What the last lint of each document found, for the next.
             let mut kept: HashMap<String, Incremental> = HashMap::new();
+            // The crates of the Rust documents, summarised from disk.
+            let mut crates = driver::CrateScopes::new();
             for work in job_rx {
                 let job = match work {
                     Work::Lint(job) => job,
                     Work::Forget(uri) => {
                         kept.remove(uri.as_str());
+                        continue;
+                    }
+                    Work::Changed(path) => {
+                        crates.changed(&path);
                         continue;
                     }
                 };
@@ -100,8 +106,20 @@ pub fn serve(input: impl Read + Send + 'static, output: impl Write + 'static) ->
                         ..FileReport::default()
                     }
                 } else {
-                    let cache = kept.entry(job.uri.as_str().to_string()).or_default();
-                    lint_incrementally(cache, &job.source, &job.filter, &job.library)
+                    let krate = match job.source.language {
+                        Language::Rust => crates.for_file(&job.path),
+                        Language::Wgsl => crate::InCrate::Alone,
+                    };
+                    match krate {
+                        // What the crate's other files say: linted whole.
+                        member @ crate::InCrate::Member(..) => {
+                            lint_in_crate(&job.source, &job.filter, &job.library, member)
+                        }
+                        _ => {
+                            let cache = kept.entry(job.uri.as_str().to_string()).or_default();
+                            lint_incrementally(cache, &job.source, &job.filter, &job.library)
+                        }
+                    }
                 };
                 let done = Done {
                     uri: job.uri,
@@ -339,10 +357,14 @@ enum Work {
     Lint(Job),
     /// The document closed: drop what was kept for it.
     Forget(lsp::Uri),
+    /// A Rust file changed on disk: its crate is summarised again.
+    Changed(PathBuf),
 }
 
 struct Job {
     uri: lsp::Uri,
+    /// Where the document is on disk ([`Document::path`]).
+    path: PathBuf,
     version: i32,
     source: Arc<SourceFile>,
     library: Arc<ShaderLibrary>,
@@ -378,6 +400,19 @@ fn lint_incrementally(
 ) -> FileReport {
     driver::check_incrementally(cache, source, filter, library)
         .unwrap_or_else(FileReport::unanalysed)
+}
+
+/// [`lint_document`] as a member of its crate ([`crate::lint_in`]).
+fn lint_in_crate(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    library: &ShaderLibrary,
+    krate: crate::InCrate,
+) -> FileReport {
+    let report = driver::check_source_in_crate(source, filter, library, krate)
+        .unwrap_or_else(FileReport::unanalysed);
+    proc_macro2::extra::invalidate_current_thread_spans();
+    report
 }
 
 /// A lint result and the text it was made from.
@@ -664,6 +699,15 @@ impl Server {
     fn notification(&mut self, n: Notification) -> Result<(), serde_json::Error> {
         match n.method.as_str() {
             "initialized" => self.register_watchers(),
+            "textDocument/didSave" => {
+                let p: lsp::DidSaveTextDocumentParams = serde_json::from_value(n.params)?;
+                let path = self.docs.get(&p.text_document.uri).map(|d| d.path.clone());
+                if let Some(path) = path.filter(|p| Language::from_path(p) == Some(Language::Rust))
+                {
+                    self.rust_changed(path);
+                    self.relint_rust();
+                }
+            }
             "textDocument/didOpen" => {
                 let p: lsp::DidOpenTextDocumentParams = serde_json::from_value(n.params)?;
                 self.open(p.text_document);
@@ -680,7 +724,7 @@ impl Server {
                 let p: lsp::DidChangeWatchedFilesParams = serde_json::from_value(n.params)?;
                 self.files_changed(p);
             }
-            // didSave, $/cancelRequest, $/setTrace and the rest: nothing to do.
+            // $/cancelRequest, $/setTrace and the rest: nothing to do.
             _ => {}
         }
         Ok(())
@@ -747,6 +791,8 @@ impl Server {
                 lsp::TextDocumentSyncOptions {
                     open_close: Some(true),
                     change: Some(lsp::TextDocumentSyncKind::INCREMENTAL),
+                    // A saved Rust file changes its crate's summary.
+                    save: Some(lsp::TextDocumentSyncSaveOptions::Supported(true)),
                     ..Default::default()
                 },
             )),
@@ -829,6 +875,7 @@ impl Server {
                 "registerOptions": { "watchers": [
                     { "globPattern": "**/*.wgsl" },
                     { "globPattern": "**/*.wesl" },
+                    { "globPattern": "**/*.rs" },
                     { "globPattern": "**/halfpixel.toml" },
                     { "globPattern": "**/.halfpixel.toml" },
                     { "globPattern": "**/Cargo.toml" },
@@ -959,10 +1006,16 @@ impl Server {
             }
             return;
         }
+        let mut rust = false;
         for e in p.changes {
             let Some(path) = uri_to_path(&e.uri) else {
                 continue;
             };
+            if matches!(Language::from_path(&path), Some(Language::Rust)) {
+                self.rust_changed(path);
+                rust = true;
+                continue;
+            }
             if !matches!(Language::from_path(&path), Some(Language::Wgsl)) {
                 continue;
             }
@@ -982,6 +1035,30 @@ impl Server {
         }
         if any {
             self.relint_importers(None);
+        }
+        if rust {
+            self.relint_rust();
+        }
+    }
+
+    /// A Rust file changed on disk (or was saved): its crate's summary is
+    /// made again before the next lint.
+    fn rust_changed(&mut self, path: PathBuf) {
+        let path = path.canonicalize().unwrap_or(path);
+        let _ = self.jobs.send(Work::Changed(path));
+    }
+
+    /// Every open Rust document is linted again (its crate changed).
+    fn relint_rust(&mut self) {
+        let now = Instant::now();
+        let rust: Vec<lsp::Uri> = self
+            .docs
+            .iter()
+            .filter(|(_, d)| d.source.language == Language::Rust)
+            .map(|(u, _)| u.clone())
+            .collect();
+        for uri in rust {
+            self.pending.insert(uri, now);
         }
     }
 
@@ -1052,6 +1129,7 @@ impl Server {
         let library = self.library_for(&path);
         let job = Job {
             uri,
+            path,
             version,
             source,
             library,

@@ -566,3 +566,74 @@ fn configuration_files_apply() {
     }
     assert_eq!(c.shutdown().code(), Some(0));
 }
+
+/// An open Rust document is linted as part of its crate, as `halfpixel
+/// check` lints it: the signature and the sign come from two other files
+/// on disk, and a change to one of them (saved, or seen by the watcher)
+/// lints the document again.
+#[test]
+fn rust_documents_are_linted_in_their_crate() {
+    let d = tempfile::tempdir().unwrap();
+    let root = d.path();
+    write(
+        root,
+        "Cargo.toml",
+        "[package]\nname = \"scrolled\"\nversion = \"0.1.0\"\nedition = \"2021\"\n",
+    );
+    write(
+        root,
+        "src/lib.rs",
+        "pub mod editor;\npub mod layout;\npub mod render;\n",
+    );
+    write(
+        root,
+        "src/render.rs",
+        "pub trait Renderer {\n    fn rectangle(&mut self, x: i32, y: i32, w: u32, h: u32, color: u32);\n}\n",
+    );
+    let negative = "pub struct Run {\n    pub top: f32,\n}\n\npub fn run(top: f32, scroll: f32) -> Run {\n    Run { top: top - scroll }\n}\n";
+    write(root, "src/layout.rs", negative);
+    let editor = "use crate::layout::Run;\nuse crate::render::Renderer;\n\npub fn draw<R: Renderer>(r: &mut R, run: &Run) {\n    r.rectangle(0, run.top as i32, 1, 1, 0);\n}\n";
+    write(root, "src/editor.rs", editor);
+    let mut c = start(root);
+    let u = uri(&root.join("src/editor.rs"));
+    c.open(&u, "rust", 1, editor);
+    let diags = c.diagnostics(&u, 1);
+    assert_eq!(codes(&diags), ["truncating-coordinate-cast"], "{diags:#?}");
+    let related = diags[0]["relatedInformation"].to_string();
+    assert!(
+        related.contains("layout.rs:6"),
+        "the write is named: {related}"
+    );
+
+    // The layout no longer scrolls above the top: the watcher tells.
+    write(
+        root,
+        "src/layout.rs",
+        "pub struct Run {\n    pub top: f32,\n}\n\npub fn run(top: f32) -> Run {\n    Run { top }\n}\n",
+    );
+    let layout = uri(&root.join("src/layout.rs"));
+    c.notify(
+        "workspace/didChangeWatchedFiles",
+        json!({"changes": [{"uri": layout, "type": 2}]}),
+    );
+    loop {
+        let p = c.next_publish(&u);
+        if p["diagnostics"].as_array().unwrap().is_empty() {
+            break;
+        }
+    }
+    // Written negative again, and saved from the editor.
+    write(root, "src/layout.rs", negative);
+    c.open(&layout, "rust", 1, negative);
+    c.notify(
+        "textDocument/didSave",
+        json!({"textDocument": {"uri": layout}}),
+    );
+    loop {
+        let p = c.next_publish(&u);
+        if !p["diagnostics"].as_array().unwrap().is_empty() {
+            break;
+        }
+    }
+    assert_eq!(c.shutdown().code(), Some(0));
+}

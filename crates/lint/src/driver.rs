@@ -1181,3 +1181,116 @@ pub fn check_stdin(path: &Path, text: String, opts: &CheckOptions) -> StdinRun {
         fixed,
     }
 }
+
+/// The crates of the files an editor lints, each summarised once from the
+/// files on disk, as `halfpixel check <package>` does: what
+/// [`crate::lint_in`] needs to lint an open document as part of its crate.
+/// A file saved or changed on disk makes its crate summarised again.
+#[derive(Default)]
+pub struct CrateScopes {
+    editions: crate::manifest::Editions,
+    /// By crate ([`crate_root`]): the scope and its files (canonical).
+    crates: HashMap<PathBuf, Option<Summarised>>,
+}
+
+/// A crate's scope and its files (canonical) with their summaries.
+type Summarised = (Arc<CrateScope>, Vec<(PathBuf, FileSummary)>);
+
+impl CrateScopes {
+    pub fn new() -> Self {
+        CrateScopes::default()
+    }
+
+    /// How to lint the Rust file at `path` (an editor's document; its text
+    /// on disk is what its crate's summary read): as a member of its crate
+    /// when the summary tells it something, else alone. A file under no
+    /// package is linted alone.
+    pub fn for_file(&mut self, path: &Path) -> crate::InCrate {
+        let (Some(package), folder) = self.editions.package_and_folder(path) else {
+            return crate::InCrate::Alone;
+        };
+        let root = crate_root(Some(&package), &folder, path);
+        let file = folder.join(path.file_name().unwrap_or_default());
+        if !self.crates.contains_key(&root) {
+            let built = self.summarise(&package, &root);
+            self.crates.insert(root.clone(), built);
+        }
+        let Some(Some((scope, files))) = self.crates.get(&root) else {
+            return crate::InCrate::Alone;
+        };
+        match files.iter().position(|(p, _)| *p == file) {
+            Some(k) if scope.informs(k, &files[k].1) => crate::InCrate::Member(scope.clone(), k),
+            _ => crate::InCrate::Alone,
+        }
+    }
+
+    /// Forgets the summary of the crate `path` is part of (it changed on
+    /// disk).
+    pub fn changed(&mut self, path: &Path) {
+        if let (Some(package), folder) = self.editions.package_and_folder(path) {
+            self.crates
+                .remove(&crate_root(Some(&package), &folder, path));
+        }
+    }
+
+    /// Every `.rs` file of the crate `root` of `package`, linted alone and
+    /// summarised; `None` when it has fewer than two.
+    fn summarise(&self, package: &Path, root: &Path) -> Option<Summarised> {
+        let walked = walk::walk_with(
+            &[package.to_path_buf()],
+            &globset::GlobSet::empty(),
+            &walk::WalkOptions {
+                stop_at_packages: true,
+                packages: vec![package.to_path_buf()],
+                ..Default::default()
+            },
+        );
+        // One file after another, on the caller's (large) stack.
+        let members: Vec<(PathBuf, String, FileSummary)> = walked
+            .files
+            .iter()
+            .filter(|f| f.language == Language::Rust)
+            .filter_map(|f| {
+                let (_, folder) = self.editions.package_and_folder(&f.path);
+                if crate_root(Some(package), &folder, &f.path) != root {
+                    return None;
+                }
+                let text = std::fs::read_to_string(&f.path).ok()?;
+                let source = SourceFile::new(&f.path, Language::Rust, text);
+                let (_, summary) = guarded(&f.path, || {
+                    let linted = crate::lint_in(
+                        &source,
+                        &RuleFilter::default(),
+                        &ShaderLibrary::new(),
+                        crate::InCrate::Summarized,
+                    );
+                    proc_macro2::extra::invalidate_current_thread_spans();
+                    linted
+                })
+                .ok()?;
+                let canonical = folder.join(f.path.file_name()?);
+                Some((canonical, crate::emit::display_path(&f.path), summary?))
+            })
+            .collect();
+        if members.len() < 2 {
+            return None;
+        }
+        let scope = CrateScope::new(members.iter().map(|(_, shown, s)| (shown.as_str(), s)));
+        let files = members.into_iter().map(|(p, _, s)| (p, s)).collect();
+        Some((Arc::new(scope), files))
+    }
+}
+
+/// [`check_source_in`] for a Rust file linted as `krate` says
+/// ([`crate::lint_in`]), with the same guards.
+pub fn check_source_in_crate(
+    source: &SourceFile,
+    filter: &RuleFilter,
+    shaders: &ShaderLibrary,
+    krate: crate::InCrate,
+) -> Result<FileReport, String> {
+    install_panic_hook();
+    guarded(&source.path, || {
+        nesting_guard(source).unwrap_or_else(|| crate::lint_in(source, filter, shaders, krate).0)
+    })
+}
