@@ -168,14 +168,44 @@ pub fn analyze(m: &Module) -> ModuleFacts {
     // What helpers return as random samples, from their bodies: kept from
     // round to round, so a caller sees its helpers' samples the next round.
     let mut random: Vec<Option<Summary>> = summaries.clone();
+    // The local functions each function calls, for what a round changes.
+    let callees: Vec<Vec<FunctionId>> = m
+        .functions
+        .iter()
+        .map(|f| {
+            let mut c: Vec<FunctionId> = f
+                .values
+                .iter()
+                .filter_map(|v| match &v.op {
+                    Op::Call(Callee::Local(g), _) => Some(*g),
+                    _ => None,
+                })
+                .collect();
+            c.sort_unstable();
+            c.dedup();
+            c
+        })
+        .collect();
+    // Per function: its inputs changed since its last analysis (all, at
+    // first). What a function's facts take from others is its seeds, its
+    // extent parameters and its callees' random summaries; the rest of a
+    // round's result is the last round's.
+    let mut stale = vec![true; m.functions.len()];
     // Callers' facts seed callees' parameters: a few rounds reach helpers
     // of helpers.
     for round in 0..3 {
+        let previous = std::mem::take(&mut result);
+        let mut previous = previous.into_iter().map(Some).collect::<Vec<_>>();
         result = m
             .functions
             .iter()
             .enumerate()
             .map(|(id, f)| {
+                if let (false, Some(kept)) =
+                    (stale[id], previous.get_mut(id).and_then(Option::take))
+                {
+                    return kept;
+                }
                 let a = Analyzer {
                     fid: id,
                     f,
@@ -194,17 +224,23 @@ pub fn analyze(m: &Module) -> ModuleFacts {
                 a.run()
             })
             .collect();
-        let mut sampled = false;
+        let mut sampled = vec![false; m.functions.len()];
         for (id, facts) in result.iter().enumerate() {
             if random[id].is_none() {
                 random[id] = returned_random(&m.functions[id], facts);
-                sampled |= random[id].is_some();
+                sampled[id] = random[id].is_some();
             }
         }
         let next = call_site_seeds(m, &result);
         let next_extents = call_site_extents(m, &result);
-        if (next == seeds && next_extents == extent_params && !sampled) || round == 2 {
+        let any_sampled = sampled.contains(&true);
+        if (next == seeds && next_extents == extent_params && !any_sampled) || round == 2 {
             break;
+        }
+        for id in 0..m.functions.len() {
+            stale[id] = next[id] != seeds[id]
+                || next_extents[id] != extent_params[id]
+                || callees[id].iter().any(|g| sampled[*g]);
         }
         seeds = next;
         extent_params = next_extents;
