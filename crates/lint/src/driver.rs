@@ -734,10 +734,16 @@ fn in_crates(
 /// package's `build.rs`, each of its `examples/`, `tests/`, `benches/` and
 /// `src/bin/` targets (a file, or a folder of files), and the rest (the
 /// library and `src/main.rs`). A file under no package is a crate with
-/// the files of its folder.
+/// the files of the nearest folder above it that has a `main.rs` or
+/// `lib.rs`, or else of its own folder.
 fn crate_root(package: Option<&Path>, folder: &Path, path: &Path) -> PathBuf {
     let Some(package) = package else {
-        return folder.to_path_buf();
+        // A module tree grows from a `main.rs` or `lib.rs`.
+        return folder
+            .ancestors()
+            .find(|d| d.join("main.rs").is_file() || d.join("lib.rs").is_file())
+            .unwrap_or(folder)
+            .to_path_buf();
     };
     let name = path.file_name().unwrap_or_default();
     let Ok(rel) = folder.strip_prefix(package) else {

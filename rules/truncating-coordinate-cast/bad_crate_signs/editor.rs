@@ -42,3 +42,10 @@ pub fn draw_at<R: Renderer>(renderer: &mut R, top: f32, scroll: f32) {
 pub fn draw_through_getter<R: Renderer>(renderer: &mut R, run: &Run) {
     renderer.rectangle(0, run.top() as i32, 1, 1, 0); //~ truncating-coordinate-cast
 }
+
+pub fn draw_each<R: Renderer>(renderer: &mut R, layout: &Layout) {
+    layout
+        .all()
+        .iter()
+        .for_each(|run| renderer.rectangle(0, run.top as i32, 1, 1, 0)); //~ truncating-coordinate-cast
+}

@@ -24,7 +24,7 @@ pub struct Item {
 
 pub fn draw_foreign(canvas: &mut skia::Canvas, layout: &Layout) {
     // Another crate's `rectangle`, whatever this crate declares.
-    let shifted = layout.shifted(3.0, 1.0);
+    let shifted = layout.shifted(3.0);
     canvas.rectangle(shifted.left as i32, 0, 1, 1, 0);
 }
 
@@ -66,4 +66,25 @@ pub fn draw_marks<R: Renderer>(renderer: &mut R, marks: &[crate::layout::Mark]) 
 pub fn draw_through_getter<R: Renderer>(renderer: &mut R, run: &crate::layout::Run) {
     // `Run::top` is never written negative: its getter neither.
     renderer.rectangle(0, run.top() as i32, 1, 1, 0);
+}
+
+pub fn draw_firsts<R: Renderer>(renderer: &mut R, marks: Vec<crate::layout::Mark>) {
+    // `first` of a Vec, not the crate's `Layout::first`, whatever its name.
+    let all: Vec<_> = marks.into_iter().collect();
+    if let Some(m) = all.first() {
+        renderer.rectangle(0, m.top as i32, 1, 1, 0);
+    }
+}
+
+pub fn draw_each(canvases: &mut Vec<skia::Canvas>, a: f32, b: f32) {
+    // The closure takes another crate's canvases.
+    canvases
+        .iter_mut()
+        .for_each(|c| c.rectangle(0, (a - b) as i32, 1, 1, 0));
+    canvases.first_mut().unwrap().rectangle(0, (a - b) as i32, 1, 1, 0);
+}
+
+pub fn draw_shifted<R: Renderer>(renderer: &mut R, s: &crate::layout::Shifted) {
+    // `Shifted::left` is written negative only in test code.
+    renderer.rectangle(s.left as i32, 0, 1, 1, 0);
 }

@@ -52,8 +52,17 @@ impl Layout {
         }
     }
 
-    pub fn shifted(&self, x: f32, dx: f32) -> Shifted {
-        Shifted { left: x - dx }
+    pub fn shifted(&self, x: f32) -> Shifted {
+        Shifted { left: x }
+    }
+
+    pub fn first(&self) -> Option<Run> {
+        self.runs().next()
+    }
+
+    pub fn foreign(&self, a: f32, b: f32) -> textlib::Run {
+        // Another crate's `Run`: no write of this crate's.
+        textlib::Run { top: a - b }
     }
 }
 
@@ -86,4 +95,16 @@ impl Run {
     pub fn top(&self) -> f32 {
         self.top
     }
+}
+
+#[cfg(test)]
+impl Shifted {
+    fn moved(x: f32, dx: f32) -> Shifted {
+        Shifted { left: x - dx }
+    }
+}
+
+#[cfg(all(test, target_os = "linux"))]
+fn nudged(x: f32, dx: f32) -> Shifted {
+    Shifted { left: x - dx }
 }

@@ -3,3 +3,5 @@
 mod editor;
 mod layout;
 mod render;
+#[cfg(test)]
+mod tests;

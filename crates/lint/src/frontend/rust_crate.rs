@@ -73,6 +73,9 @@ pub struct Declarations {
     /// The file's free functions: name and returned type
     /// ([`Method::returns`]).
     pub functions: Vec<(String, Option<String>)>,
+    /// The file's `#[cfg(test)] mod name;` items: `name`, or the
+    /// `#[path]` they give.
+    pub test_modules: Vec<String>,
 }
 
 /// A write of a struct field with a value that can be negative.
@@ -181,7 +184,9 @@ fn collect(
                     }
                 }
             }
-            syn::Item::Impl(i) => impl_items(i, type_of, nominal, out),
+            syn::Item::Impl(i) if !super::rust_ir::is_test(&i.attrs) => {
+                impl_items(i, type_of, nominal, out)
+            }
             syn::Item::Fn(f) if !super::rust_ir::is_test(&f.attrs) => {
                 let returns = match &f.sig.output {
                     syn::ReturnType::Type(_, t) => returned(t, "", nominal),
@@ -194,6 +199,22 @@ fn collect(
                 if let Some((_, items)) = &m.content {
                     collect(items, type_of, nominal, out);
                 }
+            }
+            // `#[cfg(test)] mod tests;`: the file `tests.rs` (or the
+            // `#[path]` it names) is test code.
+            syn::Item::Mod(m) if m.content.is_none() => {
+                let path = m.attrs.iter().find_map(|a| match &a.meta {
+                    syn::Meta::NameValue(nv) if nv.path.is_ident("path") => match &nv.value {
+                        syn::Expr::Lit(syn::ExprLit {
+                            lit: syn::Lit::Str(s),
+                            ..
+                        }) => Some(s.value()),
+                        _ => None,
+                    },
+                    _ => None,
+                });
+                out.test_modules
+                    .push(path.unwrap_or_else(|| m.ident.to_string()));
             }
             _ => {}
         }
@@ -346,6 +367,24 @@ fn getter(body: &syn::Block) -> Option<String> {
     }
 }
 
+/// The files `mod name;` in the file at `path` can be (`name` may be a
+/// `#[path]`).
+fn module_files(path: &std::path::Path, name: &str) -> Vec<std::path::PathBuf> {
+    let dir = path.parent().unwrap_or(std::path::Path::new(""));
+    if name.ends_with(".rs") {
+        return vec![dir.join(name)];
+    }
+    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    let base = match stem {
+        "lib" | "main" | "mod" => dir.to_path_buf(),
+        _ => dir.join(stem),
+    };
+    vec![
+        base.join(format!("{name}.rs")),
+        base.join(name).join("mod.rs"),
+    ]
+}
+
 /// What the files of one crate declare and write, gathered.
 #[derive(Debug, Default)]
 pub struct CrateScope {
@@ -371,8 +410,16 @@ impl CrateScope {
     pub fn new<'s>(files: impl IntoIterator<Item = (&'s str, &'s FileSummary)>) -> CrateScope {
         let mut scope = CrateScope::default();
         let mut negative = Vec::new();
+        let mut tests: Vec<std::path::PathBuf> = Vec::new();
         for (i, (path, summary)) in files.into_iter().enumerate() {
             scope.paths.push(path.to_string());
+            tests.extend(
+                summary
+                    .declarations
+                    .test_modules
+                    .iter()
+                    .flat_map(|m| module_files(std::path::Path::new(path), m)),
+            );
             for m in &summary.declarations.methods {
                 scope
                     .methods
@@ -403,8 +450,15 @@ impl CrateScope {
             }
             negative.extend(summary.negative_fields.iter().cloned().map(|n| (i, n)));
         }
-        // A float field: what truncation to a pixel can go wrong on.
+        // A float field: what truncation to a pixel can go wrong on; never
+        // a write in a file that is a `#[cfg(test)]` module.
         for (i, n) in negative {
+            if tests
+                .iter()
+                .any(|t| *t == std::path::Path::new(&scope.paths[i]))
+            {
+                continue;
+            }
             if scope
                 .field_type(&n.strukt, &n.field)
                 .is_none_or(|t| !t.is_float())

@@ -354,6 +354,89 @@ fn trait_bounds(sig: &syn::Signature) -> impl Iterator<Item = (&syn::Ident, &syn
     inline.chain(clause)
 }
 
+/// A method name of std's collections, slices, iterators, options and
+/// results: on a receiver of unknown type, no evidence the receiver is
+/// the crate's.
+fn is_std_method(name: &str) -> bool {
+    matches!(
+        name,
+        "first"
+            | "first_mut"
+            | "last"
+            | "last_mut"
+            | "get"
+            | "get_mut"
+            | "pop"
+            | "pop_front"
+            | "pop_back"
+            | "push"
+            | "remove"
+            | "swap_remove"
+            | "insert"
+            | "take"
+            | "replace"
+            | "iter"
+            | "iter_mut"
+            | "into_iter"
+            | "chunks"
+            | "chunks_mut"
+            | "windows"
+            | "split"
+            | "split_at"
+            | "next"
+            | "next_back"
+            | "nth"
+            | "peek"
+            | "find"
+            | "map"
+            | "filter"
+            | "min"
+            | "max"
+            | "min_by"
+            | "max_by"
+            | "unwrap"
+            | "expect"
+            | "unwrap_or"
+            | "cloned"
+            | "copied"
+            | "clone"
+            | "as_ref"
+            | "as_mut"
+            | "borrow"
+            | "borrow_mut"
+            | "lock"
+            | "read"
+            | "write"
+            | "len"
+            | "is_empty"
+            | "contains"
+            | "values"
+            | "values_mut"
+            | "keys"
+            | "entry"
+            | "drain"
+            | "collect"
+            | "rev"
+            | "skip"
+            | "step_by"
+            | "zip"
+            | "enumerate"
+            | "sum"
+            | "fold"
+            | "to_vec"
+            | "to_owned"
+    )
+}
+
+/// `Option<T>` or `Result<T, ..>`.
+fn is_option(t: &str) -> bool {
+    let base = t.split('<').next().unwrap_or(t);
+    matches!(
+        base.rsplit("::").next().unwrap_or(base),
+        "Option" | "Result"
+    )
+}
+
 /// The element type of a container type (`Vec<T>`, `[T]`, `Option<T>`,
 /// `VecDeque<T>`, `HashSet<T>`, `BTreeSet<T>`).
 fn element(t: &str) -> Option<&str> {
@@ -364,7 +447,7 @@ fn element(t: &str) -> Option<&str> {
     let base = base.rsplit("::").next().unwrap_or(base);
     matches!(
         base,
-        "Vec" | "VecDeque" | "Option" | "HashSet" | "BTreeSet" | "Iterator"
+        "Vec" | "VecDeque" | "Option" | "Result" | "HashSet" | "BTreeSet" | "Iterator"
     )
     .then(|| rest.strip_suffix('>'))
     .flatten()
@@ -493,6 +576,7 @@ pub fn lower_into(
         let mut l = Lowerer {
             b: Builder::new(name.clone(), positions.span(sig.span(), offset), None),
             fid: module.functions.len(),
+            closure_param: None,
             test: *test,
             local_items: body.map(local_items).unwrap_or_default(),
             externals,
@@ -592,11 +676,23 @@ struct Collector<'f> {
     in_test: bool,
 }
 
-/// `#[test]` or `#[cfg(test)]`.
+/// `#[test]`, `#[cfg(test)]` or `#[cfg(all(test, ..))]`.
 pub(crate) fn is_test(attrs: &[syn::Attribute]) -> bool {
+    fn test_only(meta: &syn::Meta) -> bool {
+        match meta {
+            syn::Meta::Path(p) => p.is_ident("test"),
+            syn::Meta::List(l) if l.path.is_ident("all") => l
+                .parse_args_with(
+                    syn::punctuated::Punctuated::<syn::Meta, syn::Token![,]>::parse_terminated,
+                )
+                .is_ok_and(|ms| ms.iter().any(test_only)),
+            _ => false,
+        }
+    }
     attrs.iter().any(|a| {
         a.path().is_ident("test")
-            || (a.path().is_ident("cfg") && a.parse_args::<syn::Ident>().is_ok_and(|i| i == "test"))
+            || (a.path().is_ident("cfg")
+                && a.parse_args::<syn::Meta>().is_ok_and(|m| test_only(&m)))
     })
 }
 
@@ -665,7 +761,10 @@ impl<'f> Visit<'f> for Collector<'f> {
             .chain(["Self".to_string()])
             .collect();
         let outer_generics = std::mem::replace(&mut self.outer_generics, generics);
+        let outer_test = self.in_test;
+        self.in_test |= is_test(&i.attrs);
         syn::visit::visit_item_impl(self, i);
+        self.in_test = outer_test;
         self.owner = outer;
         self.outer_generics = outer_generics;
     }
@@ -795,6 +894,9 @@ struct Lowerer<'a> {
     b: Builder,
     /// The function's index in the module.
     fid: usize,
+    /// The element type a closure being lowered takes as its first
+    /// parameter, when the call it is passed to iterates a container.
+    closure_param: Option<String>,
     /// The function is test code ([`Item::test`]): its writes say nothing
     /// of what the crate's fields hold.
     test: bool,
@@ -1521,7 +1623,10 @@ impl Lowerer<'_> {
                     s => s.to_string(),
                 };
                 let ty = type_named(&strukt);
-                if !self.test {
+                // `textlib::Run { .. }`, `TRun { .. }` after `use textlib::Run
+                // as TRun`: another crate's struct, no write of the crate's.
+                let own = crate_type(&self.resolve_type(&s.path)).is_some();
+                if !self.test && own {
                     let mut used = self.scope.crate_use.borrow_mut();
                     for (field, value) in &fields {
                         if field.parse::<usize>().is_err() {
@@ -1894,9 +1999,20 @@ impl Lowerer<'_> {
             self.tok(m.paren_token.span.join()),
         );
         let name = m.method.to_string();
+        // `v.iter_mut().for_each(|c| ..)`: the closure takes the
+        // container's element.
+        let element_of_receiver = self
+            .expr_nominal(&m.receiver, recv)
+            .and_then(|t| element(&t).map(str::to_string));
         let mut args = vec![recv];
         for a in &m.args {
+            let hint = match a {
+                syn::Expr::Closure(_) => element_of_receiver.clone(),
+                _ => None,
+            };
+            let outer = std::mem::replace(&mut self.closure_param, hint);
             args.push(self.expr(a));
+            self.closure_param = outer;
         }
         let turbofish = m.turbofish.as_ref().and_then(|t| match t.args.first() {
             Some(syn::GenericArgument::Type(t)) => Some(self.type_of(t)),
@@ -1948,7 +2064,13 @@ impl Lowerer<'_> {
             {
                 inner(t)
             }
-            "unwrap" | "expect" => Some(t.clone()),
+            "unwrap" | "expect" => {
+                Some(element(t).filter(|_| is_option(t)).unwrap_or(t).to_string())
+            }
+            // A container's first or last element, perhaps.
+            "first" | "first_mut" | "last" | "last_mut" | "pop" if element(t).is_some() => {
+                element(t).map(|e| format!("Option<{e}>"))
+            }
             // Iterating a container: what the loop takes is its element.
             "iter" | "iter_mut" | "into_iter" | "drain" if element(t).is_some() => Some(t.clone()),
             _ => None,
@@ -1974,14 +2096,19 @@ impl Lowerer<'_> {
             && !self.scope.declares_method(&callee);
         let receiver = recv_type.as_deref().and_then(crate_type);
         let foreign = recv_type.is_some() && receiver.is_none();
-        let external = match from_crate && !foreign {
+        // A receiver of unknown type calling a name std's collections,
+        // slices, iterators and options have (`v.first()`, `pop()`) may
+        // be one of them: no method of the crate by the name alone.
+        let std_name = recv_type.is_none() && is_std_method(&callee);
+        let external = match from_crate && !foreign && !std_name {
             true => self.scope.crate_method(&callee, receiver),
             false => None,
         };
         // What it returns, by the crate's declarations (the file's too).
         let typed = !callee.contains("::")
             && halfpixel_flow::api::method_effect(&callee).is_none()
-            && !foreign;
+            && !foreign
+            && !std_name;
         let returned = match (typed, &result_type, self.scope.crate_scope()) {
             // `iter.next()` of a container's iterator: its element.
             (_, None, _)
@@ -2054,6 +2181,7 @@ impl Lowerer<'_> {
     fn closure(&mut self, c: &syn::ExprClosure) -> ValueId {
         let head = self.tok(c.capture.map(|m| m.span).unwrap_or(c.inputs_begin.span));
         self.lambda_depth += 1;
+        let mut hint = self.closure_param.take();
         let v = self.scoped(|l| {
             let mut params = Vec::new();
             for (i, p) in c.inputs.iter().enumerate() {
@@ -2063,6 +2191,9 @@ impl Lowerer<'_> {
                     _ => Ty::UNKNOWN,
                 };
                 let v = l.push(Op::LambdaParam(i), ty, s);
+                if let (0, Some(t)) = (i, hint.take()) {
+                    l.nominal.insert(v, t);
+                }
                 l.bind_pat(p, v);
                 params.push(v);
             }
