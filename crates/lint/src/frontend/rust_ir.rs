@@ -1432,6 +1432,17 @@ impl Lowerer<'_> {
     /// The span of operand `e` lowered to `v`, with its parentheses: a
     /// parenthesized expression is its inner value, but `(a - b) as i32`
     /// starts at the `(`.
+    /// `v`, as the value of the expression at `span` when the value has
+    /// no text of its own (a merge of branches): labels and fixes land on
+    /// the expression, never at the start of the file.
+    fn spanned(&mut self, v: ValueId, span: Span) -> ValueId {
+        if self.b.value(v).span != Span::default() || span == Span::default() {
+            return v;
+        }
+        let ty = self.ty(v);
+        self.push(Op::Use(v), ty, span)
+    }
+
     fn outer(&self, e: &syn::Expr, v: ValueId) -> Span {
         match e {
             syn::Expr::Paren(p) => self.tok(p.paren_token.span.join()),
@@ -1670,12 +1681,16 @@ impl Lowerer<'_> {
                 if let Some((_, e)) = &i.else_branch {
                     span = join(span, self.head_span(e));
                 }
-                self.if_expr(i, span)
+                let v = self.if_expr(i, span);
+                self.spanned(v, span)
             }
             syn::Expr::While(w) => self.while_expr(w, span),
             syn::Expr::ForLoop(f) => self.for_expr(f, span),
             syn::Expr::Loop(l) => self.loop_expr(l, span),
-            syn::Expr::Match(m) => self.match_expr(m, span),
+            syn::Expr::Match(m) => {
+                let v = self.match_expr(m, span);
+                self.spanned(v, span)
+            }
             syn::Expr::Break(b) => {
                 let v = b.expr.as_ref().map(|x| self.expr(x));
                 let span = self.tok(b.break_token.span);
