@@ -271,6 +271,10 @@ pub fn use_entries(file: &syn::File) -> Vec<(String, String)> {
             syn::Item::Mod(m) if m.content.is_some() => {
                 uses.push((m.ident.to_string(), format!("crate::{}", m.ident)));
             }
+            // `mod layout;` then `use layout::Run;`: a module of this crate.
+            syn::Item::Mod(m) => {
+                uses.push((m.ident.to_string(), format!("self::{}", m.ident)));
+            }
             // `type Surface = skia::Canvas;` names a type as a `use` would.
             syn::Item::Type(t) => {
                 if let syn::Type::Path(p) = &*t.ty {
