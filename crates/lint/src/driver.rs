@@ -824,7 +824,10 @@ fn check_file_into(
         Language::Rust => editions.for_file(&f.path),
         Language::Wgsl => None,
     };
-    let source = SourceFile::new(&f.path, f.language, text).with_edition(edition);
+    let no_std = f.language == Language::Rust && editions.no_std_of(&f.path);
+    let source = SourceFile::new(&f.path, f.language, text)
+        .with_edition(edition)
+        .with_no_std(no_std);
     let test_panic = panic_on.is_some_and(|n| f.path.file_name() == Some(n));
     let linted = guarded(&f.path, || {
         if test_panic {

@@ -24,6 +24,8 @@ pub struct Editions {
     packages: Mutex<HashMap<PathBuf, Option<PathBuf>>>,
     /// By folder as given: its package and its absolute path.
     folders: Mutex<HashMap<PathBuf, (Option<PathBuf>, PathBuf)>>,
+    /// By package folder: its library or binary root says `no_std`.
+    no_std: Mutex<HashMap<PathBuf, bool>>,
 }
 
 impl Editions {
@@ -33,6 +35,7 @@ impl Editions {
             cache: Mutex::default(),
             packages: Mutex::default(),
             folders: Mutex::default(),
+            no_std: Mutex::default(),
         }
     }
 
@@ -41,6 +44,24 @@ impl Editions {
     /// crate-wide summary.
     pub fn package_of(&self, path: &Path) -> Option<PathBuf> {
         self.package_and_folder(path).0
+    }
+
+    /// The package of the file at `path` is `no_std`, by its `src/lib.rs`
+    /// or `src/main.rs` ([`crate::source::text_is_no_std`]).
+    pub fn no_std_of(&self, path: &Path) -> bool {
+        let Some(package) = self.package_of(path) else {
+            return false;
+        };
+        let lock = || self.no_std.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(found) = lock().get(&package) {
+            return *found;
+        }
+        let found = ["src/lib.rs", "src/main.rs"].iter().any(|root| {
+            std::fs::read_to_string(package.join(root))
+                .is_ok_and(|t| crate::source::text_is_no_std(&t))
+        });
+        lock().insert(package, found);
+        found
     }
 
     /// [`Editions::package_of`], and the file's folder as an absolute path.

@@ -102,12 +102,25 @@ pub struct SourceFile {
     /// The Rust edition of the file's crate, when known (`None`: the
     /// newest grammar, which is what syn parses).
     pub edition: Option<Edition>,
+    /// The file's crate is (or may be, by a `cfg_attr`) `#![no_std]`:
+    /// `f32::floor` and its kin are not there.
+    pub no_std: bool,
     line_starts: Vec<usize>,
+}
+
+/// A crate root's text declares `#![no_std]`, or `no_std` under a
+/// `cfg_attr` (`#![cfg_attr(not(feature = "std"), no_std)]`).
+pub fn text_is_no_std(text: &str) -> bool {
+    text.match_indices("no_std").any(|(i, _)| {
+        let line_start = text[..i].rfind('\n').map_or(0, |n| n + 1);
+        text[line_start..i].trim_start().starts_with("#![")
+    })
 }
 
 impl SourceFile {
     pub fn new(path: impl Into<PathBuf>, language: Language, text: impl Into<String>) -> Self {
         let text = text.into();
+        let no_std = text_is_no_std(&text);
         let line_starts = std::iter::once(0)
             .chain(text.match_indices('\n').map(|(i, _)| i + 1))
             .collect();
@@ -116,8 +129,16 @@ impl SourceFile {
             language,
             text,
             edition: None,
+            no_std,
             line_starts,
         }
+    }
+
+    /// The same file, of a crate that is `#![no_std]` when `no_std` (a
+    /// file that says so itself stays so).
+    pub fn with_no_std(mut self, no_std: bool) -> Self {
+        self.no_std |= no_std;
+        self
     }
 
     /// The same file of the given Rust edition.
@@ -128,7 +149,9 @@ impl SourceFile {
 
     /// Another text of the same file (path, language, edition).
     pub fn with_text(&self, text: impl Into<String>) -> SourceFile {
-        SourceFile::new(self.path.clone(), self.language, text).with_edition(self.edition)
+        SourceFile::new(self.path.clone(), self.language, text)
+            .with_edition(self.edition)
+            .with_no_std(self.no_std)
     }
 
     /// 0-based line index of a byte offset.

@@ -603,9 +603,24 @@ pub fn diagnostic_in(
         .as_ref()
         .and_then(|p| spell(p, source, language))
     {
+        // `f32::floor` and its kin are std's: in a `no_std` crate such a
+        // fix may not build.
+        let std_only = language == Language::Rust
+            && source.no_std
+            && edits.iter().any(|e| {
+                ["floor", "round", "fract", "trunc", "ceil"]
+                    .iter()
+                    .any(|m| e.replacement.contains(m))
+            });
+        if std_only {
+            d = d.with_note(
+                "the crate is `no_std`: the float method this fix calls is std's (use `libm` there)"
+                    .to_string(),
+            );
+        }
         d = d.with_fix(Fix {
             message,
-            applicability: if finding.fix_is_safe {
+            applicability: if finding.fix_is_safe && !std_only {
                 Applicability::Safe
             } else {
                 Applicability::Unsafe
