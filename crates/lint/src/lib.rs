@@ -185,11 +185,19 @@ fn crate_summary(
             true => format!("`{written}`: {why}"),
             false => format!("`{written}`, and {why}"),
         };
+        // `self.top -= dy`: the whole assignment is the write's text.
+        let verb = match written.contains('=') {
+            true => "changes",
+            false => "sets",
+        };
         negative_fields.push(frontend::rust_crate::NegativeField {
             strukt: w.strukt.clone(),
             field: w.field.clone(),
             line,
-            why: format!("sets `{}::{}` to {what}", w.strukt, w.field),
+            why: match verb {
+                "sets" => format!("sets `{}::{}` to {what}", w.strukt, w.field),
+                _ => format!("changes `{}::{}` with {what}", w.strukt, w.field),
+            },
         });
     }
     let (calls, reads) = truncated_uses(&lowered.flow);

@@ -1531,7 +1531,7 @@ impl Lowerer<'_> {
             syn::Expr::Binary(bin) => self.binary(bin),
             syn::Expr::Unary(u) => {
                 let v = self.expr(&u.expr);
-                let span = join(self.span(&u.op), self.at(v));
+                let span = join(self.span(&u.op), self.outer(&u.expr, v));
                 let ty = self.ty(v);
                 let op = match u.op {
                     syn::UnOp::Neg(_) => UnOp::Neg,
@@ -1542,7 +1542,7 @@ impl Lowerer<'_> {
             }
             syn::Expr::Reference(r) => {
                 let v = self.expr(&r.expr);
-                let span = join(self.tok(r.and_token.span), self.at(v));
+                let span = join(self.tok(r.and_token.span), self.outer(&r.expr, v));
                 let ty = self.ty(v);
                 self.push(Op::Unary(UnOp::Ref, v), ty, span)
             }
