@@ -8,3 +8,7 @@ pub trait Renderer {
 pub fn underline<R: Renderer>(r: &mut R, top: f32, scroll: f32, shown: bool) {
     r.rectangle(0, if shown { top - scroll } else { 0.0 } as i32, 1, 1, 0); //~ truncating-coordinate-cast
 }
+
+pub fn overline<R: Renderer>(r: &mut R, top: f32, scroll: f32, a: bool, b: bool) {
+    r.rectangle(0, if a { top - scroll } else if b { scroll - top } else { 0.0 } as i32, 1, 1, 0); //~ truncating-coordinate-cast
+}

@@ -824,7 +824,15 @@ fn check_file_into(
         Language::Rust => editions.for_file(&f.path),
         Language::Wgsl => None,
     };
-    let no_std = f.language == Language::Rust && editions.no_std_of(&f.path);
+    // The library's and `src/main.rs`'s crate, not a `src/bin`, example
+    // or test target, which links std on its own.
+    let in_main_crate = || {
+        let (package, folder) = editions.package_and_folder(&f.path);
+        package
+            .as_deref()
+            .is_some_and(|p| crate_root(Some(p), &folder, &f.path) == p)
+    };
+    let no_std = f.language == Language::Rust && in_main_crate() && editions.no_std_of(&f.path);
     let source = SourceFile::new(&f.path, f.language, text)
         .with_edition(edition)
         .with_no_std(no_std);

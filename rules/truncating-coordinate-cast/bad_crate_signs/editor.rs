@@ -49,3 +49,16 @@ pub fn draw_each<R: Renderer>(renderer: &mut R, layout: &Layout) {
         .iter()
         .for_each(|run| renderer.rectangle(0, run.top as i32, 1, 1, 0)); //~ truncating-coordinate-cast
 }
+
+pub trait Draw {
+    fn draw<R: Renderer>(&self, renderer: &mut R);
+}
+
+impl Draw for Layout {
+    fn draw<R: Renderer>(&self, renderer: &mut R) {
+        // `self` is a `Layout`: its `first` is the crate's.
+        if let Some(run) = self.first() {
+            renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+        }
+    }
+}

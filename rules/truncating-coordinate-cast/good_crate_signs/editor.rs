@@ -88,3 +88,11 @@ pub fn draw_shifted<R: Renderer>(renderer: &mut R, s: &crate::layout::Shifted) {
     // `Shifted::left` is written negative only in test code.
     renderer.rectangle(s.left as i32, 0, 1, 1, 0);
 }
+
+pub fn draw_folded<R: Renderer>(renderer: &mut R, glyphs: Vec<crate::layout::Glyph>) {
+    // `fold`'s first parameter is its accumulator, a `Mark`, not a `Glyph`.
+    let _ = glyphs.into_iter().fold(crate::layout::mark(0), |acc, _glyph| {
+        renderer.rectangle(0, acc.top as i32, 1, 1, 0);
+        acc
+    });
+}

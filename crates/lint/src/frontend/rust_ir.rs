@@ -429,6 +429,69 @@ fn is_std_method(name: &str) -> bool {
             | "fold"
             | "to_vec"
             | "to_owned"
+            | "reduce"
+            | "split_first"
+            | "split_last"
+            | "pop_first"
+            | "pop_last"
+            | "front"
+            | "front_mut"
+            | "back"
+            | "back_mut"
+            | "or_insert"
+            | "or_insert_with"
+            | "or_default"
+            | "rfind"
+            | "recv"
+            | "try_recv"
+            | "min_by_key"
+            | "max_by_key"
+            | "last_key_value"
+            | "first_key_value"
+            | "get_key_value"
+            | "nth_back"
+            | "scan"
+            | "try_fold"
+            | "unwrap_or_default"
+            | "unwrap_or_else"
+            | "ok"
+            | "err"
+            | "and_then"
+            | "flatten"
+            | "chain"
+            | "cycle"
+            | "last_entry"
+            | "first_entry"
+            | "range"
+            | "range_mut"
+    )
+}
+
+/// A method of an iterator or container whose closure takes an element
+/// as its first parameter (not `fold`'s or `scan`'s accumulator).
+fn takes_element_first(name: &str) -> bool {
+    matches!(
+        name,
+        "for_each"
+            | "map"
+            | "filter"
+            | "filter_map"
+            | "flat_map"
+            | "any"
+            | "all"
+            | "find"
+            | "find_map"
+            | "position"
+            | "inspect"
+            | "take_while"
+            | "skip_while"
+            | "map_while"
+            | "retain"
+            | "retain_mut"
+            | "max_by_key"
+            | "min_by_key"
+            | "partition"
+            | "sort_by_key"
     )
 }
 
@@ -575,6 +638,7 @@ pub fn lower_into(
         generics,
         body,
         test,
+        self_ty,
     } in &names.items
     {
         let mut l = Lowerer {
@@ -628,6 +692,10 @@ pub fn lower_into(
                         annotated: true,
                     });
                     let v = l.b.push(0, Op::Param(n), Ty::UNKNOWN, rspan);
+                    // `self` of an `impl` of the file's or crate's type.
+                    if let Some(t) = self_ty.as_ref() {
+                        l.nominal.insert(v, format!("crate::{t}"));
+                    }
                     l.declare("self", v);
                 }
             }
@@ -662,6 +730,9 @@ struct Item<'a> {
     generics: Vec<String>,
     /// `None`: a trait method declared without a body.
     body: Option<&'a syn::Block>,
+    /// The self type of the `impl` the function is in (inherent or of a
+    /// trait), last segment.
+    self_ty: Option<String>,
     /// In test code: a `#[test]` or `#[cfg(test)]` function, or in a
     /// `#[cfg(test)]` module.
     test: bool,
@@ -678,6 +749,8 @@ struct Collector<'f> {
     outer_generics: Vec<String>,
     /// In a `#[cfg(test)]` module.
     in_test: bool,
+    /// The self type of the `impl` being visited.
+    self_ty: Option<String>,
 }
 
 /// `#[test]`, `#[cfg(test)]` or `#[cfg(all(test, ..))]`.
@@ -722,6 +795,7 @@ impl<'f> Collector<'f> {
             generics,
             body,
             test: self.in_test || is_test(attrs),
+            self_ty: self.self_ty.clone(),
         });
     }
 }
@@ -761,6 +835,13 @@ impl<'f> Visit<'f> for Collector<'f> {
             _ => None,
         };
         let outer = std::mem::replace(&mut self.owner, owner);
+        let self_ty = match &*i.self_ty {
+            syn::Type::Path(p) if p.qself.is_none() => {
+                p.path.segments.last().map(|s| s.ident.to_string())
+            }
+            _ => None,
+        };
+        let outer_self = std::mem::replace(&mut self.self_ty, self_ty);
         let generics = type_params(&i.generics)
             .chain(["Self".to_string()])
             .collect();
@@ -769,6 +850,7 @@ impl<'f> Visit<'f> for Collector<'f> {
         self.in_test |= is_test(&i.attrs);
         syn::visit::visit_item_impl(self, i);
         self.in_test = outer_test;
+        self.self_ty = outer_self;
         self.owner = outer;
         self.outer_generics = outer_generics;
     }
@@ -1436,6 +1518,26 @@ impl Lowerer<'_> {
     /// The span of operand `e` lowered to `v`, with its parentheses: a
     /// parenthesized expression is its inner value, but `(a - b) as i32`
     /// starts at the `(`.
+    /// From `if` to the last brace of its `else if` chain.
+    fn if_span(&self, i: &syn::ExprIf) -> Span {
+        let mut span = join(
+            self.tok(i.if_token.span),
+            self.tok(i.then_branch.brace_token.span.join()),
+        );
+        let mut next = i.else_branch.as_ref().map(|(_, e)| &**e);
+        while let Some(e) = next {
+            next = None;
+            match e {
+                syn::Expr::If(elif) => {
+                    span = join(span, self.tok(elif.then_branch.brace_token.span.join()));
+                    next = elif.else_branch.as_ref().map(|(_, e)| &**e);
+                }
+                other => span = join(span, self.head_span(other)),
+            }
+        }
+        span
+    }
+
     /// `v`, as the value of the expression at `span` when the value has
     /// no text of its own (a merge of branches): labels and fixes land on
     /// the expression, never at the start of the file.
@@ -1681,10 +1783,7 @@ impl Lowerer<'_> {
             syn::Expr::Unsafe(u) => self.block_value(&u.block, span),
             syn::Expr::Const(c) => self.block_value(&c.block, span),
             syn::Expr::If(i) => {
-                let mut span = join(span, self.tok(i.then_branch.brace_token.span.join()));
-                if let Some((_, e)) = &i.else_branch {
-                    span = join(span, self.head_span(e));
-                }
+                let span = join(span, self.if_span(i));
                 let v = self.if_expr(i, span);
                 self.spanned(v, span)
             }
@@ -2026,7 +2125,7 @@ impl Lowerer<'_> {
         let mut args = vec![recv];
         for a in &m.args {
             let hint = match a {
-                syn::Expr::Closure(_) => element_of_receiver.clone(),
+                syn::Expr::Closure(_) if takes_element_first(&name) => element_of_receiver.clone(),
                 _ => None,
             };
             let outer = std::mem::replace(&mut self.closure_param, hint);
