@@ -185,19 +185,17 @@ fn crate_summary(
             true => format!("`{written}`: {why}"),
             false => format!("`{written}`, and {why}"),
         };
+        let (strukt, field) = (&w.strukt, &w.field);
         // `self.top -= dy`: the whole assignment is the write's text.
-        let verb = match written.contains('=') {
-            true => "changes",
-            false => "sets",
+        let why = match written.contains('=') {
+            true => format!("changes `{strukt}::{field}` with {what}"),
+            false => format!("sets `{strukt}::{field}` to {what}"),
         };
         negative_fields.push(frontend::rust_crate::NegativeField {
-            strukt: w.strukt.clone(),
-            field: w.field.clone(),
+            strukt: strukt.clone(),
+            field: field.clone(),
             line,
-            why: match verb {
-                "sets" => format!("sets `{}::{}` to {what}", w.strukt, w.field),
-                _ => format!("changes `{}::{}` with {what}", w.strukt, w.field),
-            },
+            why,
         });
     }
     let (calls, reads) = truncated_uses(&lowered.flow);
