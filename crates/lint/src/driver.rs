@@ -779,20 +779,6 @@ fn check_file(
     krate: crate::InCrate,
 ) -> (FileResult, Option<FileSummary>) {
     let mut summary = None;
-    let result = check_file_into(f, opts, shaders, editions, panic_on, krate, &mut summary);
-    (result, summary)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn check_file_into(
-    f: &FoundFile,
-    opts: &CheckOptions,
-    shaders: &ShaderLibrary,
-    editions: &crate::manifest::Editions,
-    panic_on: Option<&std::ffi::OsStr>,
-    krate: crate::InCrate,
-    summary: &mut Option<FileSummary>,
-) -> FileResult {
     let result = |outcome| FileResult {
         path: f.path.clone(),
         language: f.language,
@@ -804,20 +790,16 @@ fn check_file_into(
     let bytes = match std::fs::read(&f.path) {
         Ok(b) => b,
         Err(e) => {
-            return fail(
-                InputErrorKind::Unreadable,
-                format!("cannot read file: {}", io_message(&e)),
-            )
+            let message = format!("cannot read file: {}", io_message(&e));
+            return (fail(InputErrorKind::Unreadable, message), None);
         }
     };
     let text = match String::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
             let at = e.utf8_error().valid_up_to();
-            return fail(
-                InputErrorKind::NotUtf8,
-                format!("not valid UTF-8 (first invalid byte at offset {at})"),
-            );
+            let message = format!("not valid UTF-8 (first invalid byte at offset {at})");
+            return (fail(InputErrorKind::NotUtf8, message), None);
         }
     };
     let edition = match f.language {
@@ -847,10 +829,10 @@ fn check_file_into(
             &opts.filter_for(&f.path),
             shaders,
             krate,
-            summary,
+            &mut summary,
         )
     });
-    match linted {
+    let outcome = match linted {
         Ok((mut report, fixed_text, fixes, diff, fix_error)) => {
             strict_skips(&mut report, opts);
             let mut source = match fixed_text {
@@ -869,7 +851,8 @@ fn check_file_into(
             })
         }
         Err(message) => fail(InputErrorKind::Internal, message),
-    }
+    };
+    (outcome, summary)
 }
 
 /// With `--strict`, a file skipped on purpose is an error.
