@@ -12,3 +12,11 @@ pub fn underline<R: Renderer>(r: &mut R, top: f32, scroll: f32, shown: bool) {
 pub fn overline<R: Renderer>(r: &mut R, top: f32, scroll: f32, a: bool, b: bool) {
     r.rectangle(0, (if a { top - scroll } else if b { scroll - top } else { 0.0 }).floor() as i32, 1, 1, 0); //~ truncating-coordinate-cast
 }
+
+pub fn strike<R: Renderer>(r: &mut R, top: f32, scroll: f32, shown: bool) {
+    let y = match shown {
+        true => top - scroll,
+        false => 0.0,
+    };
+    r.rectangle(0, y.floor() as i32, 1, 1, 0); //~ truncating-coordinate-cast
+}

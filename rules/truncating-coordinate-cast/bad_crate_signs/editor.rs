@@ -62,3 +62,9 @@ impl Draw for Layout {
         }
     }
 }
+
+pub fn draw_reversed<R: Renderer>(renderer: &mut R, layout: &Layout) {
+    for run in layout.all().iter().rev().skip(1) {
+        renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+    }
+}

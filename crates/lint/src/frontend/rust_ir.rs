@@ -2190,7 +2190,13 @@ impl Lowerer<'_> {
                 element(t).map(|e| format!("Option<{e}>"))
             }
             // Iterating a container: what the loop takes is its element.
-            "iter" | "iter_mut" | "into_iter" | "drain" if element(t).is_some() => Some(t.clone()),
+            "iter" | "iter_mut" | "into_iter" | "drain" | "rev" | "skip" | "take" | "filter"
+            | "cloned" | "copied" | "step_by" | "skip_while" | "take_while" | "inspect"
+            | "peekable" | "by_ref"
+                if element(t).is_some() =>
+            {
+                Some(t.clone())
+            }
             _ => None,
         });
         // A method of one library type (bevy's `Image::get_color_at`)
@@ -2491,6 +2497,11 @@ impl Lowerer<'_> {
                 let v = l.expr(&arm.body);
                 if matches!(l.b.value(v).op, Op::Opaque(ref o) if o.is_empty()) {
                     all_values = false;
+                }
+                // The match's value has its arms' type, as an `if`'s has.
+                let ty = l.ty(v);
+                if ty.scalar != Scalar::Unknown && l.b.var_ty(result).scalar == Scalar::Unknown {
+                    l.b.set_var_ty(result, ty);
                 }
                 l.b.def(l.block, result, v);
             });
