@@ -106,18 +106,26 @@ pub fn serve(input: impl Read + Send + 'static, output: impl Write + 'static) ->
                         ..FileReport::default()
                     }
                 } else {
-                    let krate = match job.source.language {
-                        Language::Rust => crates.for_file(&job.path),
-                        Language::Wgsl => crate::InCrate::Alone,
+                    let rust = job.source.language == Language::Rust;
+                    let krate = match rust {
+                        true => crates.for_file(&job.path),
+                        false => crate::InCrate::Alone,
+                    };
+                    // A `no_std` crate's fixes calling `floor` are unsafe,
+                    // as `check` says; the published result stays the
+                    // document's text.
+                    let source = match rust && crates.no_std(&job.path) {
+                        true => std::borrow::Cow::Owned((*job.source).clone().with_no_std(true)),
+                        false => std::borrow::Cow::Borrowed(&*job.source),
                     };
                     match krate {
                         // What the crate's other files say: linted whole.
                         member @ crate::InCrate::Member(..) => {
-                            lint_in_crate(&job.source, &job.filter, &job.library, member)
+                            lint_in_crate(&source, &job.filter, &job.library, member)
                         }
                         _ => {
                             let cache = kept.entry(job.uri.as_str().to_string()).or_default();
-                            lint_incrementally(cache, &job.source, &job.filter, &job.library)
+                            lint_incrementally(cache, &source, &job.filter, &job.library)
                         }
                     }
                 };

@@ -637,3 +637,35 @@ fn rust_documents_are_linted_in_their_crate() {
     }
     assert_eq!(c.shutdown().code(), Some(0));
 }
+
+/// A document of a `no_std` crate (its `src/lib.rs` says so) is linted as
+/// `check` lints it: a fix that calls `floor` is no safe fix there.
+#[test]
+fn no_std_crates_get_no_safe_float_fixes() {
+    let d = tempfile::tempdir().unwrap();
+    let root = d.path();
+    write(
+        root,
+        "Cargo.toml",
+        "[package]\nname = \"bare\"\nversion = \"0.1.0\"\nedition = \"2021\"\n",
+    );
+    write(root, "src/lib.rs", "#![no_std]\npub mod height;\n");
+    let text = "pub fn height_at(data: &[f32], size: usize, s: f32) -> f32 {\n    let i = (s * size as f32).round() as usize;\n    data[i.min(size - 1)]\n}\n";
+    write(root, "src/height.rs", text);
+    let mut c = start(root);
+    let u = uri(&root.join("src/height.rs"));
+    c.open(&u, "rust", 1, text);
+    let diags = c.diagnostics(&u, 1);
+    assert_eq!(codes(&diags), ["round-to-pixel"], "{diags:#?}");
+    let actions = code_actions(&mut c, &u, 1, Some(&["quickfix"]));
+    let fix = actions
+        .iter()
+        .find(|a| a["title"].as_str().is_some_and(|t| t.contains("floor")))
+        .unwrap_or_else(|| panic!("a floor fix: {actions:#?}"));
+    assert!(
+        fix["title"].as_str().unwrap().contains("(unsafe)"),
+        "no safe fix in a no_std crate: {fix}"
+    );
+    assert_eq!(fix["isPreferred"], false, "{fix}");
+    assert_eq!(c.shutdown().code(), Some(0));
+}

@@ -766,6 +766,17 @@ fn crate_root(package: Option<&Path>, folder: &Path, path: &Path) -> PathBuf {
     }
 }
 
+/// The Rust file at `path` is in its package's `no_std` crate: the
+/// library's and `src/main.rs`'s, not a `src/bin`, example or test target,
+/// which links std on its own.
+fn in_no_std_crate(editions: &crate::manifest::Editions, path: &Path) -> bool {
+    let (package, folder) = editions.package_and_folder(path);
+    package
+        .as_deref()
+        .is_some_and(|p| crate_root(Some(p), &folder, path) == p)
+        && editions.no_std_of(path)
+}
+
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
@@ -806,15 +817,7 @@ fn check_file(
         Language::Rust => editions.for_file(&f.path),
         Language::Wgsl => None,
     };
-    // The library's and `src/main.rs`'s crate, not a `src/bin`, example
-    // or test target, which links std on its own.
-    let in_main_crate = || {
-        let (package, folder) = editions.package_and_folder(&f.path);
-        package
-            .as_deref()
-            .is_some_and(|p| crate_root(Some(p), &folder, &f.path) == p)
-    };
-    let no_std = f.language == Language::Rust && in_main_crate() && editions.no_std_of(&f.path);
+    let no_std = f.language == Language::Rust && in_no_std_crate(editions, &f.path);
     let source = SourceFile::new(&f.path, f.language, text)
         .with_edition(edition)
         .with_no_std(no_std);
@@ -1222,6 +1225,11 @@ impl CrateScopes {
             Some(k) if scope.informs(k, &files[k].1) => crate::InCrate::Member(scope.clone(), k),
             _ => crate::InCrate::Alone,
         }
+    }
+
+    /// The Rust file at `path` is in a `no_std` crate (as `check` tells).
+    pub fn no_std(&self, path: &Path) -> bool {
+        in_no_std_crate(&self.editions, path)
     }
 
     /// Forgets the summary of the crate `path` is part of (it changed on
