@@ -68,3 +68,9 @@ pub fn draw_reversed<R: Renderer>(renderer: &mut R, layout: &Layout) {
         renderer.rectangle(0, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
     }
 }
+
+pub fn draw_numbered<R: Renderer>(renderer: &mut R, layout: &Layout) {
+    for (i, run) in layout.all().iter().enumerate() {
+        renderer.rectangle(i as i32, run.top as i32, 1, 1, 0); //~ truncating-coordinate-cast
+    }
+}

@@ -96,3 +96,10 @@ pub fn draw_folded<R: Renderer>(renderer: &mut R, glyphs: Vec<crate::layout::Gly
         acc
     });
 }
+
+pub fn draw_numbered<R: Renderer>(renderer: &mut R, rects: &[skia::Rect]) {
+    // Another crate's rectangles, enumerated.
+    for (i, r) in rects.iter().enumerate() {
+        renderer.rectangle(i as i32, r.top as i32, 1, 1, 0);
+    }
+}

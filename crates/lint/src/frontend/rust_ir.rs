@@ -514,7 +514,14 @@ fn element(t: &str) -> Option<&str> {
     let base = base.rsplit("::").next().unwrap_or(base);
     matches!(
         base,
-        "Vec" | "VecDeque" | "Option" | "Result" | "HashSet" | "BTreeSet" | "Iterator"
+        "Vec"
+            | "VecDeque"
+            | "Option"
+            | "Result"
+            | "HashSet"
+            | "BTreeSet"
+            | "Iterator"
+            | "Enumerate"
     )
     .then(|| rest.strip_suffix('>'))
     .flatten()
@@ -1233,8 +1240,17 @@ impl Lowerer<'_> {
                 self.bind_pat(&r.pat, d);
             }
             syn::Pat::Tuple(t) => {
+                // `(i, run)` of an enumerated container: `run` is its element.
+                let enumerated = self
+                    .nominal_of(v)
+                    .and_then(|n| n.strip_prefix("(usize, "))
+                    .and_then(|n| n.strip_suffix(')'))
+                    .map(str::to_string);
                 for (i, p) in t.elems.iter().enumerate() {
                     let f = self.field(v, &i.to_string(), self.span(p));
+                    if let (1, Some(e)) = (i, &enumerated) {
+                        self.nominal.insert(f, e.clone());
+                    }
                     self.bind_pat(p, f);
                 }
             }
@@ -2197,6 +2213,7 @@ impl Lowerer<'_> {
             {
                 Some(t.clone())
             }
+            "enumerate" if element(t).is_some() => Some(format!("Enumerate<{t}>")),
             _ => None,
         });
         // A method of one library type (bevy's `Image::get_color_at`)
@@ -2438,6 +2455,10 @@ impl Lowerer<'_> {
             // What an iterator of the crate yields (`impl Iterator for
             // LayoutRunIter { type Item = LayoutRun; }`).
             let yields = l.nominal_of(iter).and_then(|t| match element(t) {
+                // `enumerate()` of a container: index and element.
+                Some(e) if t.starts_with("Enumerate<") => {
+                    element(e).map(|e| format!("(usize, {e})"))
+                }
                 Some(e) => Some(e.to_string()),
                 None => {
                     let k = l.scope.crate_scope()?;
