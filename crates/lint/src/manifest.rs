@@ -16,11 +16,14 @@ use std::sync::Mutex;
 
 use crate::source::Edition;
 
-/// Editions by folder, cached for a run; `fixed` (`--edition`) wins.
+/// Editions, packages and `no_std` crates by folder, cached for a run;
+/// `fixed` (`--edition`) wins.
 #[derive(Debug, Default)]
 pub struct Editions {
     fixed: Option<Edition>,
-    cache: Mutex<HashMap<PathBuf, Option<Edition>>>,
+    /// By package folder: its edition.
+    editions: Mutex<HashMap<PathBuf, Option<Edition>>>,
+    /// By absolute folder: the package it is in.
     packages: Mutex<HashMap<PathBuf, Option<PathBuf>>>,
     /// By folder as given: its package and its absolute path.
     folders: Mutex<HashMap<PathBuf, (Option<PathBuf>, PathBuf)>>,
@@ -28,14 +31,15 @@ pub struct Editions {
     no_std: Mutex<HashMap<PathBuf, bool>>,
 }
 
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 impl Editions {
     pub fn new(fixed: Option<Edition>) -> Self {
         Editions {
             fixed,
-            cache: Mutex::default(),
-            packages: Mutex::default(),
-            folders: Mutex::default(),
-            no_std: Mutex::default(),
+            ..Default::default()
         }
     }
 
@@ -52,15 +56,14 @@ impl Editions {
         let Some(package) = self.package_of(path) else {
             return false;
         };
-        let lock = || self.no_std.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(found) = lock().get(&package) {
+        if let Some(found) = lock(&self.no_std).get(&package) {
             return *found;
         }
         let found = ["src/lib.rs", "src/main.rs"].iter().any(|root| {
             std::fs::read_to_string(package.join(root))
                 .is_ok_and(|t| crate::source::text_is_no_std(&t))
         });
-        lock().insert(package, found);
+        lock(&self.no_std).insert(package, found);
         found
     }
 
@@ -70,76 +73,38 @@ impl Editions {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
         };
-        let cached = self
-            .folders
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .get(dir)
-            .cloned();
-        if let Some(found) = cached {
+        if let Some(found) = lock(&self.folders).get(dir).cloned() {
             return found;
         }
         let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
         let found = (self.package_dir(&absolute), absolute);
-        self.folders
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .insert(dir.to_path_buf(), found.clone());
+        lock(&self.folders).insert(dir.to_path_buf(), found.clone());
         found
     }
 
     fn package_dir(&self, dir: &Path) -> Option<PathBuf> {
-        let cached = self
-            .packages
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .get(dir)
-            .cloned();
-        if let Some(p) = cached {
+        if let Some(p) = lock(&self.packages).get(dir).cloned() {
             return p;
         }
         let p = match read(&dir.join("Cargo.toml")) {
             Some(manifest) if manifest.get("package").is_some() => Some(dir.to_path_buf()),
             _ => dir.parent().and_then(|p| self.package_dir(p)),
         };
-        self.packages
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .insert(dir.to_path_buf(), p.clone());
+        lock(&self.packages).insert(dir.to_path_buf(), p.clone());
         p
     }
 
-    /// The edition of the Rust file at `path`.
+    /// The edition of the Rust file at `path`: its package's.
     pub fn for_file(&self, path: &Path) -> Option<Edition> {
         if self.fixed.is_some() {
             return self.fixed;
         }
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        if let Some(e) = self.lock().get(dir) {
+        let package = self.package_of(path)?;
+        if let Some(e) = lock(&self.editions).get(&package) {
             return *e;
         }
-        let absolute = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
-        let e = self.for_dir(&absolute);
-        self.lock().insert(dir.to_path_buf(), e);
-        e
-    }
-
-    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<PathBuf, Option<Edition>>> {
-        self.cache.lock().unwrap_or_else(|e| e.into_inner())
-    }
-
-    fn for_dir(&self, dir: &Path) -> Option<Edition> {
-        if let Some(e) = self.lock().get(dir) {
-            return *e;
-        }
-        let e = match read(&dir.join("Cargo.toml")) {
-            Some(manifest) if manifest.get("package").is_some() => package_edition(&manifest, dir),
-            _ => dir.parent().and_then(|p| self.for_dir(p)),
-        };
-        self.lock().insert(dir.to_path_buf(), e);
+        let e = read(&package.join("Cargo.toml")).and_then(|m| package_edition(&m, &package));
+        lock(&self.editions).insert(package, e);
         e
     }
 }
