@@ -1327,17 +1327,21 @@ impl Lowerer<'_> {
         v
     }
 
+    /// The struct of the crate `v` is a value of, by its known type (`self`
+    /// has its `impl`'s).
+    fn crate_struct(&self, v: ValueId) -> Option<String> {
+        self.nominal_of(v)
+            .and_then(|t| crate_type(t))
+            .map(str::to_string)
+    }
+
     /// The field read `v` of `base.name` (a field of a struct of the
     /// crate) can be negative by a write elsewhere in the crate.
     fn crate_field(&mut self, base: ValueId, name: &str, v: ValueId) {
         let Some(k) = self.scope.crate_scope() else {
             return;
         };
-        let strukt = match self.nominal_of(base) {
-            Some(t) => crate_type(t).map(str::to_string),
-            None => self.is_self(base).then(|| self.owner.clone()).flatten(),
-        };
-        let Some(strukt) = strukt else {
+        let Some(strukt) = self.crate_struct(base) else {
             return;
         };
         if let Some(t) = k.field_nominal(&strukt, name) {
@@ -1353,25 +1357,6 @@ impl Lowerer<'_> {
                 self.b.set_ty(v, ty);
             }
         }
-    }
-
-    /// `v` is the method's `self`.
-    fn is_self(&self, mut v: ValueId) -> bool {
-        for _ in 0..8 {
-            match &self.b.value(v).op {
-                Op::Use(x) | Op::Unary(UnOp::Deref | UnOp::Ref, x) => v = *x,
-                Op::Param(0) => {
-                    return self
-                        .b
-                        .function()
-                        .params
-                        .first()
-                        .is_some_and(|p| p.name == "self")
-                }
-                _ => return false,
-            }
-        }
-        false
     }
 
     fn block_expr(&mut self, block: &syn::Block) -> Option<ValueId> {
@@ -1504,10 +1489,7 @@ impl Lowerer<'_> {
                 // a value of a type of the crate.
                 if let Op::Field(base, field) = &self.b.value(t).op {
                     let (base, field) = (*base, field.clone());
-                    let strukt = match self.nominal_of(base) {
-                        Some(n) => crate_type(n).map(str::to_string),
-                        None => self.is_self(base).then(|| self.owner.clone()).flatten(),
-                    };
+                    let strukt = self.crate_struct(base);
                     if let (Some(strukt), false) = (strukt, self.test) {
                         self.scope.crate_use.borrow_mut().writes.push(FieldWrite {
                             strukt,
