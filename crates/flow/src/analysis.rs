@@ -1637,6 +1637,43 @@ fn is_invocation_index(i: &Index) -> bool {
 }
 
 /// The value a read of a local stands for.
+/// `bbox.x()`, `bounds.min.x`, `rect.x0` where the box is what a library
+/// method of [`api::is_float_bounds_method`] returned (through `?`,
+/// `unwrap`, `ok_or`): the call that returned the box.
+pub fn bounds_corner(f: &Function, v: ValueId) -> Option<ValueId> {
+    let corner_of = |v: ValueId| match &f.values[strip_use(f, v)].op {
+        Op::Call(Callee::Method(m), args) if args.len() == 1 && api::is_bounds_corner(m) => {
+            Some(args[0])
+        }
+        Op::Field(base, c) if api::is_bounds_corner(c) => match &f.values[strip_use(f, *base)].op {
+            Op::Field(inner, side) if matches!(side.as_str(), "min" | "max" | "origin") => {
+                Some(*inner)
+            }
+            _ => Some(*base),
+        },
+        _ => None,
+    };
+    let mut b = corner_of(v)?;
+    for _ in 0..8 {
+        b = strip_use(f, b);
+        match &f.values[b].op {
+            Op::Opaque(parts) if parts.len() == 1 => b = parts[0],
+            Op::Call(Callee::Method(m), args) if !args.is_empty() => {
+                if api::is_float_bounds_method(m) {
+                    return Some(b);
+                }
+                match m.as_str() {
+                    "unwrap" | "expect" | "ok_or" | "ok_or_else" | "unwrap_or_default"
+                    | "to_rect" | "to_non_zero_rect" => b = args[0],
+                    _ => return None,
+                }
+            }
+            _ => return None,
+        }
+    }
+    None
+}
+
 pub fn strip_use(f: &Function, mut v: ValueId) -> ValueId {
     while let Op::Use(x) = f.values[v].op {
         v = x;

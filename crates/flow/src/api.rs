@@ -490,6 +490,41 @@ pub fn signed_position_args(callee: &crate::ir::Callee) -> &'static [usize] {
     found.map_or(&[], |(_, args)| args)
 }
 
+/// Methods of libraries that return a float bounding box in a space whose
+/// content can extend left of or above the origin: usvg's node boxes in
+/// canvas space, ab_glyph's glyph pixel bounds (`min.x` is the left
+/// bearing, negative for a glyph that overhangs its origin), kurbo's and
+/// lyon's shape boxes, tiny-skia's path bounds.
+const FLOAT_BOUNDS_METHODS: &[&str] = &[
+    "abs_layer_bounding_box",
+    "abs_bounding_box",
+    "abs_stroke_bounding_box",
+    "bounding_box",
+    "stroke_bounding_box",
+    "px_bounds",
+    "glyph_bounds",
+    "compute_tight_bounds",
+];
+
+/// The accessors of a bounding box that are a corner's coordinate
+/// (`bbox.x()`, `rect.left()`, `bounds.min.x`, kurbo's `x0`), as methods
+/// or fields.
+const BOUNDS_CORNERS: &[&str] = &[
+    "x", "y", "left", "top", "right", "bottom", "min_x", "min_y", "max_x", "max_y", "x0", "y0",
+    "x1", "y1",
+];
+
+/// `recv.name()` returns a float bounding box that can lie at negative
+/// coordinates ([`FLOAT_BOUNDS_METHODS`]).
+pub fn is_float_bounds_method(name: &str) -> bool {
+    FLOAT_BOUNDS_METHODS.contains(&name)
+}
+
+/// `name` reads a corner coordinate of a bounding box.
+pub fn is_bounds_corner(name: &str) -> bool {
+    BOUNDS_CORNERS.contains(&name)
+}
+
 /// Fields that hold a size by a library's layout, read at these
 /// components: Bevy's `View.viewport` is `(x, y, width, height)`.
 const EXTENT_FIELDS: &[(&str, &str)] = &[("viewport", "zw"), ("viewport", "z"), ("viewport", "w")];

@@ -388,6 +388,9 @@ impl Pass<'_> {
                     }),
                 )
             }
+            Op::Call(..) | Op::Field(..) if crate::analysis::bounds_corner(self.f, v).is_some() => {
+                self.bounds_corner(v)
+            }
             Op::Field(base, name) => match self.f.negative_elsewhere(v) {
                 Some(why) => Interval::new(
                     f64::NEG_INFINITY,
@@ -432,6 +435,25 @@ impl Pass<'_> {
             i = i.meet(lo, f64::INFINITY);
         }
         i
+    }
+
+    /// A corner of a library's float bounding box: it can be negative.
+    fn bounds_corner(&self, v: ValueId) -> Interval {
+        let method =
+            crate::analysis::bounds_corner(self.f, v).and_then(|call| match self.op(call) {
+                Op::Call(Callee::Method(m), _) => Some(m.clone()),
+                _ => None,
+            });
+        Interval::new(
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            method.and_then(|m| {
+                self.evidence(
+                    v,
+                    &format!("`{{text}}` is a corner of the box `{m}()` returns, which lies left of or above the origin where the content does"),
+                )
+            }),
+        )
     }
 
     fn cast(&self, x: ValueId, to: Ty, b: BlockId) -> Interval {

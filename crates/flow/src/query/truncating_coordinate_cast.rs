@@ -528,7 +528,12 @@ impl Q<'_> {
         let (call, at, signature) = self.signed_position_use(callees, v, 0)?;
         // Fields of a struct of another file have no type here: a term
         // that is a float elsewhere says what the number is.
+        // A library's float box (`bbox.x()`): float by the table, which
+        // matches the method by name, so the fix is not safe.
+        let boxed = f.values[operand].ty.scalar == Scalar::Unknown
+            && crate::analysis::bounds_corner(f, value).is_some();
         let float = f.values[operand].ty.is_float()
+            || boxed
             || (signature.is_some()
                 && f.values[operand].ty.scalar == Scalar::Unknown
                 && self.float_by_use(operand));
@@ -574,7 +579,7 @@ impl Q<'_> {
                 format!("`{callee}` draws left of or above the canvas at negative positions; an offset of -0.5 truncates to 0 like +0.5, so the image moves toward the origin from both sides, while `floor` moves it the same way everywhere"),
             ],
             fix: self.floor_fix_of(v, plan.clone(), float),
-            fix_is_safe: !named && !by_signature,
+            fix_is_safe: !named && !by_signature && !boxed,
         })
     }
 
