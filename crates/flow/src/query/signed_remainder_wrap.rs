@@ -154,13 +154,18 @@ impl Q<'_> {
         if !(ty.is_float() && ty.width == 1) {
             return None;
         }
-        let negative = self
-            .facts
-            .interval_at(x, f.values[v].block)
+        let interval = self.facts.interval_at(x, f.values[v].block);
+        if interval.non_negative() {
+            return None;
+        }
+        let negative = interval
             .negative()
-            .filter(|e| !crate::interval::from_parameter(e))?
-            .clone();
-        let used = self.coordinate_use(v, 0)?;
+            .filter(|e| !crate::interval::from_parameter(e))
+            .cloned();
+        let (negative, used) = match (negative, self.coordinate_use(v, 0)) {
+            (Some(n), Some(used)) => (n, used),
+            _ => return self.floored_twin(v, x),
+        };
         Some(Finding {
             rule: "signed-remainder-wrap",
             message: "`fract()` keeps the sign of a coordinate that can be negative, so it does not wrap it into `0..1`".to_string(),
@@ -176,6 +181,59 @@ impl Q<'_> {
             ],
             notes: vec![
                 "`fract` wraps into `[0, 1)` only non-negative values; `rem_euclid(1.0)` (like WGSL's `fract`) wraps every value"
+                    .to_string(),
+            ],
+            fix: Some(FixPlan::FractToRemEuclid {
+                call: f.values[v].span,
+                arg: f.values[x].span,
+            }),
+            fix_is_safe: true,
+        })
+    }
+
+    /// `x.fract()` where the function also floors the same `x` into a
+    /// signed integer (`POINT { x: x.floor() as i32 }` … `p.x as f64 +
+    /// x.fract()`): flooring to a signed type says `x` goes below zero,
+    /// and there the two disagree (`-1.5` floors to -2 but keeps the
+    /// fraction -0.5). For `x >= 0` the fix changes nothing.
+    fn floored_twin(&self, v: ValueId, x: ValueId) -> Option<Finding> {
+        let f = self.f;
+        let key = self.facts.keys[x];
+        if self.zero_tested().contains(&key) {
+            return None;
+        }
+        let floor = f
+            .values
+            .iter()
+            .enumerate()
+            .find_map(|(w, val)| match &val.op {
+                Op::Call(_, args)
+                    if self.effect(w) == Some(Effect::Floor)
+                        && args.first().is_some_and(|a| self.facts.keys[*a] == key) =>
+                {
+                    self.facts.users[w]
+                        .iter()
+                        .any(|&u| {
+                            matches!(self.op(u), Op::Cast(_))
+                                && f.values[u].ty.scalar == (Scalar::Int { signed: true })
+                        })
+                        .then_some(w)
+                }
+                _ => None,
+            })?;
+        Some(Finding {
+            rule: "signed-remainder-wrap",
+            message: "`fract()` of a value the code also floors disagrees with `floor` below zero"
+                .to_string(),
+            primary: f.values[v].span,
+            primary_label: "Rust's `fract` is `x - x.trunc()`: the fraction of -1.5 is -0.5, not 0.5"
+                .to_string(),
+            labels: vec![Evidence {
+                span: f.values[floor].span,
+                message: "floored into a signed integer here, so the value can be negative: its integer part is `floor`'s, and `x - floor(x)` is the fraction that goes with it".to_string(),
+            }],
+            notes: vec![
+                "`floor(x) + fract(x)` is `x` only for `x >= 0`; `rem_euclid(1.0)` is `x - floor(x)` for every `x`, and the same as `fract` where `x >= 0`"
                     .to_string(),
             ],
             fix: Some(FixPlan::FractToRemEuclid {
