@@ -41,3 +41,29 @@ pub fn unwrapped(node: &usvg::Node, page: &mut Pixmap, layer: &Pixmap) {
         None,
     );
 }
+
+// The receiver's type names the library; no `use` item does.
+pub fn typed_only(node: &usvg::Group, page: &mut tiny_skia::Pixmap, layer: &tiny_skia::Pixmap) {
+    if let Some(b) = node.abs_bounding_box() {
+        page.draw_pixmap(
+            -b.x() as i32, //~ truncating-coordinate-cast
+            0,
+            layer.as_ref(),
+            &PixmapPaint::default(),
+            Transform::default(),
+            None,
+        );
+    }
+}
+
+pub fn path_box(path: &lyon::path::Path, canvas: &mut Pixmap, layer: &Pixmap) {
+    let b = lyon::algorithms::aabb::bounding_box(path.iter());
+    canvas.draw_pixmap(
+        b.min.x as i32, //~ truncating-coordinate-cast
+        0,
+        layer.as_ref(),
+        &PixmapPaint::default(),
+        Transform::identity(),
+        None,
+    );
+}

@@ -65,3 +65,55 @@ impl Rect {
         self.y.max(0.0)
     }
 }
+
+// A sign test of the corner itself.
+pub fn tested(node: &usvg::Node, page: &mut Pixmap, layer: &Pixmap) -> Option<()> {
+    let b = node.abs_bounding_box()?;
+    if b.x() < 0.0 || b.y() < 0.0 {
+        return None;
+    }
+    page.draw_pixmap(
+        b.x() as i32,
+        b.y() as i32,
+        layer.as_ref(),
+        &PixmapPaint::default(),
+        Transform::default(),
+        None,
+    );
+    Some(())
+}
+
+// The file's own `bounding_box`, which clamps: not the library's.
+pub struct Sprite {
+    left: f32,
+}
+
+pub struct Bounds {
+    pub min: Corner,
+}
+
+pub struct Corner {
+    pub x: f32,
+}
+
+impl Sprite {
+    pub fn bounding_box(&self) -> Bounds {
+        Bounds {
+            min: Corner {
+                x: self.left.max(0.0),
+            },
+        }
+    }
+}
+
+pub fn own(s: &Sprite, page: &mut Pixmap, layer: &Pixmap) {
+    let b = s.bounding_box();
+    page.draw_pixmap(
+        b.min.x as i32,
+        0,
+        layer.as_ref(),
+        &PixmapPaint::default(),
+        Transform::default(),
+        None,
+    );
+}

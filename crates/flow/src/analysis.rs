@@ -629,6 +629,11 @@ impl Analyzer<'_> {
                     }
                     return k;
                 }
+                // `bbox.x()` read twice is one value: a test of one
+                // bounds the other.
+                _ if args.len() == 1 && bounds_corner(f, v).is_some() => {
+                    KeyNode::Method(self.keys[args[0]], m.clone())
+                }
                 _ => KeyNode::Unique(self.fid, v),
             },
             Op::Call(Callee::Path(p), args) => match api::path_effect(p) {
@@ -1658,8 +1663,10 @@ pub fn bounds_corner(f: &Function, v: ValueId) -> Option<ValueId> {
         b = strip_use(f, b);
         match &f.values[b].op {
             Op::Opaque(parts) if parts.len() == 1 => b = parts[0],
+            Op::Unary(UnOp::Ref | UnOp::Deref, x) => b = *x,
+            Op::Call(Callee::Path(p), _) if api::is_float_bounds_path(p) => return Some(b),
             Op::Call(Callee::Method(m), args) if !args.is_empty() => {
-                if api::is_float_bounds_method(m) {
+                if f.library_box(b) {
                     return Some(b);
                 }
                 match m.as_str() {

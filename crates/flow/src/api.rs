@@ -514,6 +514,39 @@ const BOUNDS_CORNERS: &[&str] = &[
     "x1", "y1",
 ];
 
+/// Free functions that return such a box, matched like [`PATHS`]: lyon's
+/// `aabb::bounding_box(path.iter())`.
+const FLOAT_BOUNDS_PATHS: &[&str] = &[
+    "lyon::algorithms::aabb::bounding_box",
+    "lyon_algorithms::aabb::bounding_box",
+];
+
+/// The crates whose bounding-box methods [`FLOAT_BOUNDS_METHODS`] lists:
+/// a file that brings none of them in calls some other `bounding_box`.
+const FLOAT_BOUNDS_CRATES: &[&str] = &[
+    "usvg",
+    "resvg",
+    "ab_glyph",
+    "kurbo",
+    "lyon",
+    "lyon_geom",
+    "lyon_algorithms",
+    "tiny_skia",
+    "tiny_skia_path",
+    "vello",
+    "peniko",
+];
+
+/// A call of `path` returns a float bounding box ([`FLOAT_BOUNDS_PATHS`]).
+pub fn is_float_bounds_path(path: &str) -> bool {
+    FLOAT_BOUNDS_PATHS.iter().any(|p| path_matches(path, p))
+}
+
+/// A path that starts with `krate` can bring in a bounding-box method.
+pub fn is_float_bounds_crate(krate: &str) -> bool {
+    FLOAT_BOUNDS_CRATES.contains(&krate)
+}
+
 /// `recv.name()` returns a float bounding box that can lie at negative
 /// coordinates ([`FLOAT_BOUNDS_METHODS`]).
 pub fn is_float_bounds_method(name: &str) -> bool {

@@ -442,6 +442,9 @@ impl Pass<'_> {
         let method =
             crate::analysis::bounds_corner(self.f, v).and_then(|call| match self.op(call) {
                 Op::Call(Callee::Method(m), _) => Some(m.clone()),
+                Op::Call(Callee::Path(p), _) => {
+                    Some(p.rsplit("::").next().unwrap_or(p).to_string())
+                }
                 _ => None,
             });
         Interval::new(
@@ -450,7 +453,7 @@ impl Pass<'_> {
             method.and_then(|m| {
                 self.evidence(
                     v,
-                    &format!("`{{text}}` is a corner of the box `{m}()` returns, which lies left of or above the origin where the content does"),
+                    &format!("`{{text}}` is a coordinate of the bounding box `{m}()` returns: a box that reaches past the origin has negative coordinates"),
                 )
             }),
         )

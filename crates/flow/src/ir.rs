@@ -388,6 +388,11 @@ pub struct Function {
     /// a value that can be negative, sorted, with that write said in words
     /// (a `{text}` in it is the read's text).
     pub negative_elsewhere: Vec<(ValueId, String)>,
+    /// Calls of a library's bounding-box method
+    /// ([`crate::api::is_float_bounds_method`]) that the front end says
+    /// are the library's (sorted): the file brings the library in, and
+    /// no function of the file or crate has the name.
+    pub library_boxes: Vec<ValueId>,
     /// A method of another file of the crate: where it is declared
     /// (`src/render.rs:13`). Only its signature is known: the body is
     /// empty, and its parameters' spans are no place in this file.
@@ -404,6 +409,11 @@ impl Function {
             .binary_search_by_key(&v, |(c, _)| *c)
             .ok()
             .map(|i| self.method_targets[i].1)
+    }
+
+    /// `v` calls a library's bounding-box method ([`Function::library_boxes`]).
+    pub fn library_box(&self, v: ValueId) -> bool {
+        self.library_boxes.binary_search(&v).is_ok()
     }
 
     /// Why another function of the crate says the field read `v` can be

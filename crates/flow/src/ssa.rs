@@ -37,6 +37,7 @@ impl Builder {
                 method_targets: Vec::new(),
                 permutations: Vec::new(),
                 negative_elsewhere: Vec::new(),
+                library_boxes: Vec::new(),
                 declared_in: None,
             },
             current: HashMap::default(),
@@ -65,6 +66,13 @@ impl Builder {
     pub fn reads_permutation(&mut self, v: ValueId) {
         if let Err(i) = self.f.permutations.binary_search(&v) {
             self.f.permutations.insert(i, v);
+        }
+    }
+
+    /// `v` calls a library's bounding-box method ([`Function::library_boxes`]).
+    pub fn library_box(&mut self, v: ValueId) {
+        if let Err(i) = self.f.library_boxes.binary_search(&v) {
+            self.f.library_boxes.insert(i, v);
         }
     }
 

@@ -530,8 +530,12 @@ impl Q<'_> {
         // that is a float elsewhere says what the number is.
         // A library's float box (`bbox.x()`): float by the table, which
         // matches the method by name, so the fix is not safe.
+        let corner = match self.op(strip_use(f, value)) {
+            Op::Unary(UnOp::Neg, x) => *x,
+            _ => value,
+        };
         let boxed = f.values[operand].ty.scalar == Scalar::Unknown
-            && crate::analysis::bounds_corner(f, value).is_some();
+            && crate::analysis::bounds_corner(f, corner).is_some();
         let float = f.values[operand].ty.is_float()
             || boxed
             || (signature.is_some()
@@ -570,7 +574,7 @@ impl Q<'_> {
         Some(Finding {
             rule: "truncating-coordinate-cast",
             message: format!(
-                "`{{primary}}` truncates a `{callee}` position that can be negative toward zero instead of flooring it"
+                "`{{primary}}` truncates a position for `{callee}` that can be negative toward zero instead of flooring it"
             ),
             primary: f.values[v].span,
             primary_label: how.to_string(),

@@ -499,6 +499,11 @@ impl CrateScope {
         }) || s.reads.iter().any(|r| self.negative_names.contains(r))
     }
 
+    /// Some method of the crate is named `name`.
+    pub fn declares_method(&self, name: &str) -> bool {
+        self.methods.contains_key(name)
+    }
+
     /// The one method named `name` another file than `file` declares, for
     /// a receiver of type `receiver` (last segment) when known: the file's
     /// index and the method.

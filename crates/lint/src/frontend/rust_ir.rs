@@ -112,6 +112,9 @@ pub struct FileScope {
     krate: Option<(std::sync::Arc<CrateScope>, usize)>,
     /// What lowering found for the crate's summary and took from it.
     crate_use: std::cell::RefCell<CrateUse>,
+    /// A `use` item brings in a crate whose bounding-box methods the
+    /// library table knows ([`halfpixel_flow::api::is_float_bounds_crate`]).
+    bounds_library: bool,
 }
 
 /// What lowering a file found for its crate's summary
@@ -155,7 +158,11 @@ impl FileScope {
                 *path = format!("{full}{}", &path[first.len()..]);
             }
         }
+        let bounds_library = uses.values().any(|path| {
+            halfpixel_flow::api::is_float_bounds_crate(path.split("::").next().unwrap_or(path))
+        });
         FileScope {
+            bounds_library,
             uses,
             fns: fns
                 .iter()
@@ -2261,7 +2268,24 @@ impl Lowerer<'_> {
             _ => None,
         };
         let target = target.or(external.map(|k| self.externals + k));
+        // `node.abs_bounding_box()`: the library's, when the receiver's
+        // type or the file's `use` items bring the library in and nothing
+        // of the file or crate has the name.
+        let from_library = recv_type.as_deref().is_some_and(|t| {
+            halfpixel_flow::api::is_float_bounds_crate(t.split("::").next().unwrap_or(t))
+        });
+        let library_box = target.is_none()
+            && (from_library || self.scope.bounds_library)
+            && halfpixel_flow::api::is_float_bounds_method(&callee)
+            && !self.scope.declares_method(&callee)
+            && self
+                .scope
+                .crate_scope()
+                .is_none_or(|k| !k.declares_method(&callee));
         let call = self.push(Op::Call(Callee::Method(callee), args), ty, span);
+        if library_box {
+            self.b.library_box(call);
+        }
         if let (Some((strukt, field)), Some(k)) = (&got, self.scope.crate_scope()) {
             if let Some(t) = k
                 .field_type(strukt, field)
