@@ -38,3 +38,12 @@ impl Frame {
 pub fn drop_shadow(frame: &mut Frame, cx: f32, spread: f32, w: u32) {
     frame.block(w, w, (cx - spread) as i32, 0); //~ truncating-coordinate-cast
 }
+
+// A free function of the file with a rectangle's signature.
+fn fill_rect(buf: &mut [u32], x: i32, y: i32, w: u32, h: u32) {
+    let _ = (buf, x, y, w, h);
+}
+
+pub fn underline(buf: &mut [u32], baseline: f32, descent: f32, w: u32) {
+    fill_rect(buf, 0, (baseline - descent) as i32, w, 1); //~ truncating-coordinate-cast
+}

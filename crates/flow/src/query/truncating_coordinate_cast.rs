@@ -560,6 +560,11 @@ impl Q<'_> {
         let callee = match self.op(call) {
             Op::Call(Callee::Method(m), _) => m.clone(),
             Op::Call(Callee::Path(p), _) => p.rsplit("::").next().unwrap_or(p).to_string(),
+            // A function of the file: its own name (`T::rect` is `rect`).
+            Op::Call(Callee::Local(g), _) => {
+                let name = &callees.m.functions.get(*g)?.name;
+                name.rsplit("::").next().unwrap_or(name).to_string()
+            }
             _ => return None,
         };
         let mut labels = vec![negative];
