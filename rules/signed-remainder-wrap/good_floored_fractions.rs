@@ -30,3 +30,10 @@ pub fn squared(t: f32) -> (i32, f32) {
 pub fn floored_float(x: f32) -> (f32, f32) {
     (x.floor(), x.fract())
 }
+
+// The fraction's size, its sign handled by the caller: a shear whose
+// weights swap when the shear is negative.
+pub fn shear_row(shear: f32, y: u32) -> (i32, f32) {
+    let skew = shear * (y as f32 + 0.5);
+    (skew.floor() as i32, skew.fract().abs())
+}

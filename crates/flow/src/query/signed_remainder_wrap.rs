@@ -199,7 +199,13 @@ impl Q<'_> {
     fn floored_twin(&self, v: ValueId, x: ValueId) -> Option<Finding> {
         let f = self.f;
         let key = self.facts.keys[x];
-        if self.zero_tested().contains(&key) {
+        // `x.fract().abs()`: the code weighs the fraction's size and
+        // handles its sign itself (a shear that swaps its weights when
+        // the shear is negative).
+        let magnitude = self.facts.users[v]
+            .iter()
+            .any(|&u| self.effect(u) == Some(Effect::Abs));
+        if magnitude || self.zero_tested().contains(&key) {
             return None;
         }
         let floor = f
