@@ -731,6 +731,46 @@ impl Analyzer<'_> {
                 end: Some(end),
                 inclusive,
             } => {
+                // `for x in x0..x1 { if x < 0 || x >= w { continue } … }`: a
+                // span clipped in the body is pixels too, over the extent a
+                // dominating test bounds it by ([`Self::extent_of_index_at`]).
+                // (`-r..r` is offsets around a centre, not a span.)
+                let clipped = start.is_some_and(|s| {
+                    self.const_of(s).is_none()
+                        && !matches!(self.op(strip_use(self.f, s)), Op::Unary(UnOp::Neg, _))
+                        && !inclusive
+                        && self.clipped_below(v)
+                });
+                if clipped {
+                    // From a float truncated (`x0 as i32..x1 as i32`): a
+                    // continuous span rasterized into pixels.
+                    let rasterized = start.is_some_and(|s| {
+                        matches!(self.op(strip_use(self.f, s)),
+                            Op::Cast(y) if self.f.values[*y].ty.is_float())
+                    });
+                    let index = Index {
+                        extent: None,
+                        offset: Offset::Exact(0.0),
+                        root: v,
+                        float: false,
+                        width: 1,
+                        pixel: if rasterized {
+                            Pixelness::Proven
+                        } else {
+                            Pixelness::Counter
+                        },
+                        evidence: vec![Evidence {
+                            span: self.span(v),
+                            message:
+                                "`{name}` iterates over `{text}`, and the loop tests it against 0"
+                                    .to_string(),
+                        }],
+                    };
+                    return Fact::Iterable {
+                        elem: Box::new(Fact::Index(index)),
+                        len: None,
+                    };
+                }
                 if start.is_some_and(|s| self.const_of(s).is_none_or(|c| c < 0.0)) {
                     return Fact::Unknown;
                 }
@@ -1252,6 +1292,37 @@ impl Analyzer<'_> {
                 }
                 _ => None,
             })
+    }
+
+    /// The loop over the range `range` tests its variable against zero
+    /// (`x < 0`, `x >= 0`, through conversions): the code clips it to the
+    /// image from below.
+    fn clipped_below(&self, range: ValueId) -> bool {
+        let f = self.f;
+        let strip = |mut x: ValueId| loop {
+            match &f.values[x].op {
+                Op::Use(y) | Op::Cast(y) => x = *y,
+                _ => break x,
+            }
+        };
+        let vars: Vec<ValueId> = (range..f.values.len())
+            .filter(|&n| matches!(f.values[n].op, Op::Next(it) if strip_use(f, it) == range))
+            .collect();
+        if vars.is_empty() {
+            return false;
+        }
+        f.values[range..].iter().any(|val| match &val.op {
+            Op::Binary(op, l, r) if op.is_comparison() => {
+                let (l, r) = (strip(*l), strip(*r));
+                let zero = |x: ValueId| self.const_of(x) == Some(0.0);
+                match op {
+                    BinOp::Lt | BinOp::Ge => vars.contains(&l) && zero(r),
+                    BinOp::Gt | BinOp::Le => vars.contains(&r) && zero(l),
+                    _ => false,
+                }
+            }
+            _ => false,
+        })
     }
 
     /// The extent of index `i` (the value `v`) used in `block`: its own, or
