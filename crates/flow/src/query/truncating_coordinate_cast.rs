@@ -129,6 +129,39 @@ struct Callees<'a> {
 }
 
 impl Callees<'_> {
+    /// `fn spread(x: i32) -> i32 { … x & 255 … }`: the helper returns an
+    /// integer and wraps its signed integer parameter `n` with `%`, `&`
+    /// or `rem_euclid` on some path.
+    fn wraps(&self, g: FunctionId, n: usize) -> bool {
+        let Some(f) = self.m.functions.get(g) else {
+            return false;
+        };
+        let signed = f
+            .params
+            .get(n)
+            .is_some_and(|p| p.ty.scalar == (Scalar::Int { signed: true }) && p.ty.width == 1);
+        let returns_int = f.blocks.iter().any(
+            |b| matches!(b.terminator, Terminator::Return(Some(r)) if f.values[r].ty.is_int()),
+        );
+        if !signed || !returns_int {
+            return false;
+        }
+        let param = |mut x: ValueId| loop {
+            match &f.values[x].op {
+                Op::Use(y) | Op::Cast(y) => x = *y,
+                Op::Param(k) => break *k == n,
+                _ => break false,
+            }
+        };
+        f.values.iter().any(|val| match &val.op {
+            Op::Binary(BinOp::Rem | BinOp::BitAnd, l, _) => param(*l),
+            Op::Call(Callee::Method(m), args) if m == "rem_euclid" => {
+                args.first().is_some_and(|a| param(*a))
+            }
+            _ => false,
+        })
+    }
+
     /// `fn ipart(x: f64) -> i32 { x.trunc() as i32 }`: the helper returns
     /// its float parameter truncated to a signed integer.
     fn truncates(&self, g: FunctionId) -> Option<Span> {
@@ -264,7 +297,7 @@ impl Q<'_> {
             return None;
         }
         let wrapped = match interval.negative() {
-            Some(_) if f.values[operand].ty.is_float() => self.wrapped_use(v, None, 0),
+            Some(_) if f.values[operand].ty.is_float() => self.wrapped_use(callees, v, None, 0),
             _ => None,
         };
         if let Some(found) = self.offset_tested(v, operand, zero_tested, &plan, how) {
@@ -283,7 +316,7 @@ impl Q<'_> {
             && f.values[operand].ty.is_float()
             && self.named_like(value, names::is_world_position_name);
         let wrapped = match wrapped {
-            None if named_world => self.wrapped_use(v, None, 0),
+            None if named_world => self.wrapped_use(callees, v, None, 0),
             w => w,
         };
         let negative = interval.negative().cloned().or_else(|| {
@@ -1268,6 +1301,7 @@ impl Q<'_> {
     /// clamp or `max` ends the search (truncation and floor then agree).
     fn wrapped_use(
         &self,
+        callees: &Callees,
         v: ValueId,
         wrap: Option<ValueId>,
         depth: usize,
@@ -1278,21 +1312,34 @@ impl Q<'_> {
         self.facts.users[v].iter().find_map(|&u| match self.op(u) {
             Op::Index(_, i) if *i == v => wrap.map(|w| (u, Some(w))),
             Op::Binary(BinOp::Rem | BinOp::BitAnd, l, _) if *l == v => {
-                self.wrapped_use(u, wrap.or(Some(u)), depth + 1)
+                self.wrapped_use(callees, u, wrap.or(Some(u)), depth + 1)
             }
             Op::Use(_)
             | Op::Cast(_)
             | Op::Field(..)
             | Op::Construct(_)
             | Op::Binary(BinOp::Add | BinOp::Sub | BinOp::Mul, ..) => {
-                self.wrapped_use(u, wrap, depth + 1)
+                self.wrapped_use(callees, u, wrap, depth + 1)
+            }
+            // `lut[spread(t as i32) as usize]` with `fn spread(x: i32) ->
+            // i32 { x & 255 }`: a helper of the file that wraps it.
+            Op::Call(..)
+                if self.local_callee(u).is_some_and(|g| {
+                    let at = match self.op(u) {
+                        Op::Call(_, args) => args.iter().position(|a| *a == v),
+                        _ => None,
+                    };
+                    at.is_some_and(|n| callees.wraps(g, n))
+                }) =>
+            {
+                self.wrapped_use(callees, u, wrap.or(Some(u)), depth + 1)
             }
             Op::Call(callee, args) => match self.effect(u) {
                 Some(Effect::RemEuclid) if args.first() == Some(&v) => {
-                    self.wrapped_use(u, wrap.or(Some(u)), depth + 1)
+                    self.wrapped_use(callees, u, wrap.or(Some(u)), depth + 1)
                 }
                 Some(Effect::Min | Effect::Convert | Effect::Unwrap | Effect::VectorNew) => {
-                    self.wrapped_use(u, wrap, depth + 1)
+                    self.wrapped_use(callees, u, wrap, depth + 1)
                 }
                 Some(Effect::Load | Effect::Store) => {
                     let at = args.iter().position(|a| *a == v);
