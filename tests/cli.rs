@@ -1057,3 +1057,37 @@ fn older_edition_code_the_parser_cannot_read_is_skipped() {
     let o = halfpixel(d.path(), &["check", "--strict"]);
     assert_eq!(code(&o), 1, "{}", all_output(&o));
 }
+
+/// `--fix` and `--diff` fix exactly what `check` reports, however many
+/// files the crate has: a file the crate's summary tells nothing is fixed
+/// as it was linted, alone (a member's lint may type more, here a field
+/// of the file's own struct, and find what `check` never showed).
+#[test]
+fn fixes_follow_the_findings_in_a_crate_of_several_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = "pub struct P {\n    pub x: f32,\n}\n\npub fn split(p: &P) -> (i32, f32) {\n    (p.x.floor() as i32, p.x.fract())\n}\n";
+    write(dir.path(), "f.rs", text);
+    write(dir.path(), "z.rs", "pub fn z(x: f32) -> f32 {\n    x\n}\n");
+    let check = halfpixel(dir.path(), &["check", ".", "--format", "concise"]);
+    let reported = stdout(&check)
+        .lines()
+        .filter(|l| l.contains("warning["))
+        .count();
+    let diff = halfpixel(dir.path(), &["check", ".", "--diff"]);
+    let would = all_output(&diff);
+    let fixes = would
+        .lines()
+        .find_map(|l| l.split(" fix").next()?.trim().parse::<usize>().ok())
+        .unwrap_or(0);
+    assert!(
+        fixes <= reported,
+        "{reported} reported, but --diff: {would}"
+    );
+    let fixed = halfpixel(dir.path(), &["check", ".", "--fix"]);
+    assert_eq!(
+        fs::read_to_string(dir.path().join("f.rs")).unwrap(),
+        text,
+        "{}",
+        all_output(&fixed)
+    );
+}

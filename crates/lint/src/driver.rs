@@ -685,7 +685,7 @@ pub fn check_files(
 
 /// The files to lint again in their crates, each with its crate's summary
 /// and its index there: those the summary tells something
-/// ([`CrateScope::informs`]), and with `all`, every Rust file.
+/// ([`CrateScope::informs`]); with `all`, every other Rust file too, alone.
 fn in_crates(
     files: &[FoundFile],
     summaries: Vec<Option<FileSummary>>,
@@ -721,8 +721,13 @@ fn in_crates(
             members.iter().map(|(_, shown, s)| (shown.as_str(), s)),
         ));
         for (k, (i, _, s)) in members.iter().enumerate() {
-            if all || scope.informs(k, s) {
+            // A file the summary tells nothing is fixed alone, as `check`
+            // reports it: a member's lint may see more (a field's type),
+            // and a fix must never go beyond the findings.
+            if scope.informs(k, s) {
                 again.push((*i, crate::InCrate::Member(scope.clone(), k)));
+            } else if all {
+                again.push((*i, crate::InCrate::Alone));
             }
         }
     }
