@@ -42,3 +42,23 @@ pub fn other_divisor(size: &Target, x0: f32, x1: f32, span: f32, out: &mut Vec<f
         out.push(x as f32 / span);
     }
 }
+
+// Clipped by `w`, divided by `h`: the test says it runs over `w`.
+pub fn bounded_by_another(w: i32, h: i32, x0: f32, x1: f32, out: &mut Vec<f32>) {
+    for x in x0 as i32..x1 as i32 {
+        if x < 0 || x >= w {
+            continue;
+        }
+        out.push(x as f32 / h as f32);
+    }
+}
+
+// The two edges of each column.
+pub fn edges(w: i32, x0: f32, x1: f32, out: &mut Vec<(f32, f32)>) {
+    for x in x0 as i32..x1 as i32 {
+        if x < 0 || x >= w {
+            continue;
+        }
+        out.push((x as f32 / w as f32, (x + 1) as f32 / w as f32));
+    }
+}

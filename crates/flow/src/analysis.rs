@@ -1331,7 +1331,10 @@ impl Analyzer<'_> {
         if i.extent.is_some() {
             return i.extent;
         }
-        bound_in(&self.bounds, &self.idom, self.keys[v], block).map(|b| b.bound)
+        // `(x + 1) / w` beside `x / w`, `x` tested against `w`: one grid.
+        bound_in(&self.bounds, &self.idom, self.keys[v], block)
+            .or_else(|| bound_in(&self.bounds, &self.idom, self.keys[i.root], block))
+            .map(|b| b.bound)
     }
 
     fn phi(&mut self, v: ValueId, ins: &[(BlockId, ValueId)]) -> Fact {

@@ -274,7 +274,16 @@ impl Q<'_> {
             _ => n,
         };
         let (index, tie) = match &self.facts.facts[idx] {
-            Fact::Index(i) if i.extent.is_none() => (i.clone(), Tie::Name),
+            Fact::Index(i) if i.extent.is_none() => {
+                // A test that bounds the index by another value says it
+                // runs over that one, not over this divisor.
+                let keys = &self.facts.keys;
+                let bounds = self.facts.bounds_at(keys[idx], f.values[v].block);
+                if !bounds.is_empty() && !bounds.iter().any(|b| keys[*b] == keys[divisor]) {
+                    return None;
+                }
+                (i.clone(), Tie::Name)
+            }
             Fact::Tuple(parts) => (
                 self.tuple_over(parts, self.facts.keys[d], fields)?,
                 Tie::Value,
