@@ -67,3 +67,25 @@ pub fn path_box(path: &lyon::path::Path, canvas: &mut Pixmap, layer: &Pixmap) {
         None,
     );
 }
+
+// The file has a `bounding_box` of its own, but this receiver is usvg's.
+pub struct Badge;
+
+impl Badge {
+    pub fn bounding_box(&self) -> (i32, i32) {
+        (0, 0)
+    }
+}
+
+pub fn typed_receiver(node: &usvg::Node, page: &mut Pixmap, layer: &Pixmap) -> Option<()> {
+    let b = node.bounding_box()?;
+    page.draw_pixmap(
+        b.x() as i32, //~ truncating-coordinate-cast
+        0,
+        layer.as_ref(),
+        &PixmapPaint::default(),
+        Transform::default(),
+        None,
+    );
+    Some(())
+}

@@ -2274,14 +2274,18 @@ impl Lowerer<'_> {
         let from_library = recv_type.as_deref().is_some_and(|t| {
             halfpixel_flow::api::is_float_bounds_crate(t.split("::").next().unwrap_or(t))
         });
+        // A receiver typed by the library's path is the library's
+        // whatever else has the name.
+        let unclaimed = || {
+            !self.scope.declares_method(&callee)
+                && self
+                    .scope
+                    .crate_scope()
+                    .is_none_or(|k| !k.declares_method(&callee))
+        };
         let library_box = target.is_none()
-            && (from_library || self.scope.bounds_library)
             && halfpixel_flow::api::is_float_bounds_method(&callee)
-            && !self.scope.declares_method(&callee)
-            && self
-                .scope
-                .crate_scope()
-                .is_none_or(|k| !k.declares_method(&callee));
+            && (from_library || (self.scope.bounds_library && unclaimed()));
         let call = self.push(Op::Call(Callee::Method(callee), args), ty, span);
         if library_box {
             self.b.library_box(call);
