@@ -24,3 +24,11 @@ pub fn rows(size: &Target, y0: f32, y1: f32, out: &mut [f32]) {
         }
     }
 }
+
+// The span clipped in its bounds: `x0.max(0)..x1.min(width)`.
+pub fn clamped_bounds(size: &Target, x0: f32, x1: f32, depth: &mut [f32]) {
+    let w = size.width as i32;
+    for x in (x0 as i32).max(0)..(x1 as i32).min(w) {
+        depth[x as usize] = 2.0 * (x as f32 + 0.5) / w as f32 - 1.0; //~ missing-half-offset
+    }
+}

@@ -62,3 +62,11 @@ pub fn edges(w: i32, x0: f32, x1: f32, out: &mut Vec<(f32, f32)>) {
         out.push((x as f32 / w as f32, (x + 1) as f32 / w as f32));
     }
 }
+
+// Clipped in its bounds: edges, another divisor, an already centred index.
+pub fn clamped_bounds(w: i32, h: i32, x0: f32, x1: f32, out: &mut Vec<(f32, f32)>) {
+    for x in (x0 as i32).max(0)..(x1 as i32).min(w) {
+        out.push((x as f32 / w as f32, (x + 1) as f32 / w as f32));
+        out.push((x as f32 / h as f32, (x as f32 + 0.5) / w as f32));
+    }
+}

@@ -771,6 +771,13 @@ impl Analyzer<'_> {
                         len: None,
                     };
                 }
+                // `for x in x0.max(0)..x1.min(w)`: a span clipped in its
+                // bounds runs over the extent its end is clipped to.
+                if let (Some(s), false) = (start, inclusive) {
+                    if let Some(fact) = self.clipped_bounds(v, s, end) {
+                        return fact;
+                    }
+                }
                 if start.is_some_and(|s| self.const_of(s).is_none_or(|c| c < 0.0)) {
                     return Fact::Unknown;
                 }
@@ -1292,6 +1299,51 @@ impl Analyzer<'_> {
                 }
                 _ => None,
             })
+    }
+
+    /// `x0.max(0)..x1.min(w)` (the range `range`): the start clamped to at
+    /// least 0, the end to at most `w`, a value that is no constant. An
+    /// index over `w`; pixels when `w` is an image's or the clamped start
+    /// a truncated float.
+    fn clipped_bounds(&self, range: ValueId, start: ValueId, end: ValueId) -> Option<Fact> {
+        let call = |v: ValueId, want: Effect| match self.op(strip_use(self.f, v)) {
+            Op::Call(Callee::Method(m), args) if api::method_effect(m) == Some(want) => {
+                match args.as_slice() {
+                    [a, b] => Some((*a, *b)),
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        let (lo, zero) = call(start, Effect::Max)?;
+        let (_, extent) = call(end, Effect::Min)?;
+        if self.const_of(zero) != Some(0.0) || self.const_of(extent).is_some() {
+            return None;
+        }
+        let key = self.keys[extent];
+        let rasterized = matches!(self.op(strip_use(self.f, lo)),
+            Op::Cast(y) if self.f.values[*y].ty.is_float());
+        let pixel = if rasterized || self.api_extents.contains(&key) {
+            Pixelness::Proven
+        } else {
+            Pixelness::Counter
+        };
+        Some(Fact::Iterable {
+            elem: Box::new(Fact::Index(Index {
+                extent: Some(key),
+                offset: Offset::Exact(0.0),
+                root: range,
+                float: false,
+                width: 1,
+                pixel,
+                evidence: vec![Evidence {
+                    span: self.span(range),
+                    message: "`{name}` iterates over `{text}`, clipped to `0..` the extent"
+                        .to_string(),
+                }],
+            })),
+            len: Some(key),
+        })
     }
 
     /// The loop over the range `range` tests its variable against zero
