@@ -32,3 +32,13 @@ pub fn clamped_bounds(size: &Target, x0: f32, x1: f32, depth: &mut [f32]) {
         depth[x as usize] = 2.0 * x as f32 / w as f32 - 1.0; //~ missing-half-offset
     }
 }
+
+// An inclusive span between two endpoints, clipped in the body.
+pub fn inclusive(size: &Target, y0: f32, y1: f32, out: &mut [f32]) {
+    for y in y0 as i32..=y1 as i32 {
+        if y < 0 || y as usize >= size.height {
+            continue;
+        }
+        out[y as usize] = y as f32 / size.height as f32; //~ missing-half-offset
+    }
+}

@@ -738,7 +738,6 @@ impl Analyzer<'_> {
                 let clipped = start.is_some_and(|s| {
                     self.const_of(s).is_none()
                         && !matches!(self.op(strip_use(self.f, s)), Op::Unary(UnOp::Neg, _))
-                        && !inclusive
                         && self.clipped_below(v)
                 });
                 if clipped {
