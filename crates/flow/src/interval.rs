@@ -342,6 +342,10 @@ impl Pass<'_> {
     fn transfer(&self, v: ValueId, b: BlockId) -> Interval {
         let value = &self.f.values[v];
         let ty = value.ty;
+        let corner = match value.op {
+            Op::Call(..) | Op::Field(..) => crate::analysis::bounds_corner(self.f, v),
+            _ => None,
+        };
         let mut i = match &value.op {
             Op::Const(c) => Interval::point(*c, self.evidence(v, "`{text}` is negative")),
             Op::Param(n) => match self.f.params.get(*n).and_then(|p| p.builtin) {
@@ -388,9 +392,7 @@ impl Pass<'_> {
                     }),
                 )
             }
-            Op::Call(..) | Op::Field(..) if crate::analysis::bounds_corner(self.f, v).is_some() => {
-                self.bounds_corner(v)
-            }
+            Op::Call(..) | Op::Field(..) if corner.is_some() => self.bounds_corner(v, corner),
             Op::Field(base, name) => match self.f.negative_elsewhere(v) {
                 Some(why) => Interval::new(
                     f64::NEG_INFINITY,
@@ -437,16 +439,14 @@ impl Pass<'_> {
         i
     }
 
-    /// A corner of a library's float bounding box: it can be negative.
-    fn bounds_corner(&self, v: ValueId) -> Interval {
-        let method =
-            crate::analysis::bounds_corner(self.f, v).and_then(|call| match self.op(call) {
-                Op::Call(Callee::Method(m), _) => Some(m.clone()),
-                Op::Call(Callee::Path(p), _) => {
-                    Some(p.rsplit("::").next().unwrap_or(p).to_string())
-                }
-                _ => None,
-            });
+    /// `v`, a corner of the library's float bounding box `call` returned:
+    /// it can be negative.
+    fn bounds_corner(&self, v: ValueId, call: Option<ValueId>) -> Interval {
+        let method = call.and_then(|call| match self.op(call) {
+            Op::Call(Callee::Method(m), _) => Some(m.clone()),
+            Op::Call(Callee::Path(p), _) => Some(p.rsplit("::").next().unwrap_or(p).to_string()),
+            _ => None,
+        });
         Interval::new(
             f64::NEG_INFINITY,
             f64::INFINITY,

@@ -30,7 +30,8 @@ pub fn signed_remainder_wrap(m: &Module, facts: &ModuleFacts) -> Vec<Finding> {
                     }
                     Op::Call(_, ref args) if q.effect(v) == Some(Effect::FractTrunc) => {
                         if let Some(&x) = args.first() {
-                            out.extend(q.fract_wrap(v, x));
+                            let zero_tested = zero_tested.get_or_insert_with(|| q.zero_tested());
+                            out.extend(q.fract_wrap(v, x, zero_tested));
                         }
                     }
                     _ => {}
@@ -148,7 +149,7 @@ impl Q<'_> {
     /// `CHUNK_SIZE`: the name of a constant declared outside the function.
     /// `x.fract()` of a value that can be negative, used as a coordinate:
     /// Rust's `fract` is `x - x.trunc()`, in `(-1, 0]` for a negative `x`.
-    fn fract_wrap(&self, v: ValueId, x: ValueId) -> Option<Finding> {
+    fn fract_wrap(&self, v: ValueId, x: ValueId, zero_tested: &HashSet<Key>) -> Option<Finding> {
         let f = self.f;
         let ty = f.values[v].ty;
         if !(ty.is_float() && ty.width == 1) {
@@ -164,7 +165,7 @@ impl Q<'_> {
             .cloned();
         let (negative, used) = match (negative, self.coordinate_use(v, 0)) {
             (Some(n), Some(used)) => (n, used),
-            _ => return self.floored_twin(v, x),
+            _ => return self.floored_twin(v, x, zero_tested),
         };
         Some(Finding {
             rule: "signed-remainder-wrap",
@@ -196,7 +197,7 @@ impl Q<'_> {
     /// x.fract()`): flooring to a signed type says `x` goes below zero,
     /// and there the two disagree (`-1.5` floors to -2 but keeps the
     /// fraction -0.5). For `x >= 0` the fix changes nothing.
-    fn floored_twin(&self, v: ValueId, x: ValueId) -> Option<Finding> {
+    fn floored_twin(&self, v: ValueId, x: ValueId, zero_tested: &HashSet<Key>) -> Option<Finding> {
         let f = self.f;
         let key = self.facts.keys[x];
         // `x.fract().abs()`: the code weighs the fraction's size and
@@ -205,7 +206,7 @@ impl Q<'_> {
         let magnitude = self.facts.users[v]
             .iter()
             .any(|&u| self.effect(u) == Some(Effect::Abs));
-        if magnitude || self.zero_tested().contains(&key) {
+        if magnitude || zero_tested.contains(&key) {
             return None;
         }
         let floor = f
