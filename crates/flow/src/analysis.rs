@@ -740,35 +740,11 @@ impl Analyzer<'_> {
                         && !matches!(self.op(strip_use(self.f, s)), Op::Unary(UnOp::Neg, _))
                         && self.clipped_below(v)
                 });
-                if clipped {
-                    // From a float truncated (`x0 as i32..x1 as i32`): a
-                    // continuous span rasterized into pixels.
-                    let rasterized = start.is_some_and(|s| {
-                        matches!(self.op(strip_use(self.f, s)),
-                            Op::Cast(y) if self.f.values[*y].ty.is_float())
-                    });
-                    let index = Index {
-                        extent: None,
-                        offset: Offset::Exact(0.0),
-                        root: v,
-                        float: false,
-                        width: 1,
-                        pixel: if rasterized {
-                            Pixelness::Proven
-                        } else {
-                            Pixelness::Counter
-                        },
-                        evidence: vec![Evidence {
-                            span: self.span(v),
-                            message:
-                                "`{name}` iterates over `{text}`, and the loop tests it against 0"
-                                    .to_string(),
-                        }],
-                    };
-                    return Fact::Iterable {
-                        elem: Box::new(Fact::Index(index)),
-                        len: None,
-                    };
+                if let (true, Some(s)) = (clipped, start) {
+                    let proven = self.truncated_float(s);
+                    let message =
+                        "`{name}` iterates over `{text}`, and the loop tests it against 0";
+                    return self.span_index(v, None, proven, message);
                 }
                 // `for x in x0.max(0)..x1.min(w)`: a span clipped in its
                 // bounds runs over the extent its end is clipped to.
@@ -1320,29 +1296,40 @@ impl Analyzer<'_> {
             return None;
         }
         let key = self.keys[extent];
-        let rasterized = matches!(self.op(strip_use(self.f, lo)),
-            Op::Cast(y) if self.f.values[*y].ty.is_float());
-        let pixel = if rasterized || self.api_extents.contains(&key) {
-            Pixelness::Proven
-        } else {
-            Pixelness::Counter
-        };
-        Some(Fact::Iterable {
+        let proven = self.truncated_float(lo) || self.api_extents.contains(&key);
+        let message = "`{name}` iterates over `{text}`, clipped to `0..` the extent";
+        Some(self.span_index(range, Some(key), proven, message))
+    }
+
+    /// `x0 as i32`: a float truncated, the end of a continuous span that
+    /// a loop rasterizes into pixels.
+    fn truncated_float(&self, v: ValueId) -> bool {
+        matches!(self.op(strip_use(self.f, v)), Op::Cast(y) if self.f.values[*y].ty.is_float())
+    }
+
+    /// The elements of the span loop `range`: an index from 0 over
+    /// `extent` (`None`: the bound a dominating test gives it), pixels
+    /// when `proven`.
+    fn span_index(&self, range: ValueId, extent: Option<Key>, proven: bool, message: &str) -> Fact {
+        Fact::Iterable {
             elem: Box::new(Fact::Index(Index {
-                extent: Some(key),
+                extent,
                 offset: Offset::Exact(0.0),
                 root: range,
                 float: false,
                 width: 1,
-                pixel,
+                pixel: if proven {
+                    Pixelness::Proven
+                } else {
+                    Pixelness::Counter
+                },
                 evidence: vec![Evidence {
                     span: self.span(range),
-                    message: "`{name}` iterates over `{text}`, clipped to `0..` the extent"
-                        .to_string(),
+                    message: message.to_string(),
                 }],
             })),
-            len: Some(key),
-        })
+            len: extent,
+        }
     }
 
     /// The loop over the range `range` tests its variable against zero
