@@ -22,6 +22,7 @@ pub fn truncating_coordinate_cast(m: &Module, facts: &ModuleFacts) -> Vec<Findin
         facts,
         clipped: Default::default(),
         truncating: Default::default(),
+        wrapping: Default::default(),
     };
     for (f, ff) in m.functions.iter().zip(&facts.functions) {
         let q = Q { f, facts: ff };
@@ -126,6 +127,8 @@ struct Callees<'a> {
     /// Per function: the conversion by which it returns its one float
     /// parameter truncated to a signed integer.
     truncating: std::cell::RefCell<std::collections::HashMap<FunctionId, Option<Span>>>,
+    /// Per function and parameter: whether it wraps the parameter.
+    wrapping: std::cell::RefCell<std::collections::HashMap<(FunctionId, usize), bool>>,
 }
 
 impl Callees<'_> {
@@ -133,6 +136,15 @@ impl Callees<'_> {
     /// integer and wraps its signed integer parameter `n` with `%`, `&`
     /// or `rem_euclid` on some path.
     fn wraps(&self, g: FunctionId, n: usize) -> bool {
+        if let Some(&found) = self.wrapping.borrow().get(&(g, n)) {
+            return found;
+        }
+        let found = self.wraps_parameter(g, n);
+        self.wrapping.borrow_mut().insert((g, n), found);
+        found
+    }
+
+    fn wraps_parameter(&self, g: FunctionId, n: usize) -> bool {
         let Some(f) = self.m.functions.get(g) else {
             return false;
         };
